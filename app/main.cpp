@@ -1,0 +1,2 @@
+// Placeholder until the command line lands (issue: foundation).
+int main() { return 0; }

@@ -1,0 +1,56 @@
+#pragma once
+// The field contract (DESIGN.md): a field advances in time, solves a step given its interface
+// input and returns its interface output, saves and restores its state, writes its output and
+// monitored quantities. Only the monolithic mode asks a field for residuals and Jacobian
+// blocks (through the field's own typed API, not this interface).
+//
+// Calling order per time step:
+//   prepare_step(t_new, dt)            predictor, boundary values at t_new
+//   solve_step(input) -> output        as often as the coupling iterates
+//   commit_step()  or  reject_step()   accept (history update) or go back to the step's start
+//   monitor(row), write_output(t)      after commit
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "core/io/Checkpoint.hpp"
+
+namespace fsci::core {
+
+// What crosses an interface, per interface node (3 rows: x, y, z; unused rows zero in 2D).
+struct InterfaceData {
+  Eigen::Matrix3Xd positions;   // current positions x_Gamma
+  Eigen::Matrix3Xd velocities;  // d_dot_Gamma
+  Eigen::Matrix3Xd forces;      // consistent nodal forces f_Gamma
+};
+
+struct SolveReport {
+  bool converged = false;
+  int iterations = 0;
+  std::string failure;
+};
+
+class Field {
+ public:
+  virtual ~Field() = default;
+  virtual std::string name() const = 0;
+
+  virtual void prepare_step(double t_new, double dt) = 0;
+  virtual SolveReport solve_step(const InterfaceData& input, InterfaceData& output) = 0;
+  virtual void commit_step() = 0;
+  virtual void reject_step() = 0;
+
+  // Monitor columns this field contributes (names as the issues give them: uy_tip, c_d, ...).
+  virtual std::vector<std::string> monitor_columns() const = 0;
+  virtual void monitor(std::map<std::string, double>& row) const = 0;
+  // Output to <dir>/<name>.xdmf/.h5; `resume_time` set on restart.
+  virtual void open_output(const std::string& dir, bool resume, double resume_time) = 0;
+  virtual void write_output(double t) = 0;
+
+  virtual void save(Checkpoint& cp) const = 0;
+  virtual void load(const Checkpoint& cp) = 0;
+};
+
+}  // namespace fsci::core

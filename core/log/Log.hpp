@@ -1,0 +1,20 @@
+#pragma once
+// One logger per component, named like "structure.newton" or "coupling.aitken"; all share the
+// sinks set up by configure_logging(): the console (info and above unless quiet) and, once a
+// run has an output folder, `run.log` there (debug and above).
+#include <spdlog/spdlog.h>
+
+#include <memory>
+#include <string>
+
+namespace fsci::core {
+
+std::shared_ptr<spdlog::logger> logger(const std::string& component);
+
+enum class ConsoleLevel { quiet, normal, verbose };
+void configure_logging(ConsoleLevel console);
+// Adds (or replaces) the run.log sink; `append` keeps the old content (restart).
+void log_to_file(const std::string& path, bool append);
+void flush_logs();
+
+}  // namespace fsci::core

@@ -1,0 +1,76 @@
+#include "core/time/TimeLoop.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/log/Log.hpp"
+
+namespace fsci::core {
+
+namespace {
+std::string format_seconds(double s) {
+  char buf[64];
+  if (s < 60)
+    std::snprintf(buf, sizeof buf, "%.1f s", s);
+  else if (s < 3600)
+    std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s) / 3600,
+                  (static_cast<int>(s) % 3600) / 60);
+  return buf;
+}
+}  // namespace
+
+TimeLoopResult run_time_loop(const TimeLoopParams& p, TimeStepper& stepper, int steps_done,
+                             double t_start, const std::string& log_name) {
+  auto log = logger(log_name);
+  TimeLoopResult res;
+  res.last_step = steps_done;
+  res.last_time = t_start;
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double span = p.end - t_start;
+  // Tolerance so that accumulated round-off does not produce an extra sliver step.
+  const double eps = 1e-10 * std::max(std::abs(p.dt), 1e-300);
+  double t = t_start, dt = p.dt;
+  int step = steps_done, consecutive_cuts = 0;
+  while (t < p.end - eps) {
+    double h = std::min(dt, p.end - t);
+    if (p.end - t - h < eps) h = p.end - t;
+    StepOutcome out = stepper.try_step(step + 1, t, h);
+    if (!out.converged) {
+      stepper.restore();
+      const double h_new = h * p.cutback_factor;
+      if (consecutive_cuts >= p.max_cutbacks || h_new < p.dt_min) {
+        res.failure = "step " + std::to_string(step + 1) + " from t = " + std::to_string(t) +
+                      " with dt = " + std::to_string(h) + " failed: " + out.failure;
+        if (p.max_cutbacks > 0)
+          res.failure += " (after " + std::to_string(consecutive_cuts) + " cut-backs)";
+        log->error("{}", res.failure);
+        return res;
+      }
+      ++consecutive_cuts;
+      ++res.cutbacks;
+      dt = h_new;
+      log->warn("step {} at t = {:.6g} failed ({}); cutting dt to {:.4g}", step + 1, t,
+                out.failure, dt);
+      continue;
+    }
+    ++step;
+    t = (std::abs(t + h - p.end) < eps) ? p.end : t + h;
+    stepper.accept(step, t, h);
+    res.last_step = step;
+    res.last_time = t;
+    consecutive_cuts = 0;
+    if (dt < p.dt) dt = std::min(p.dt, dt / p.cutback_factor);  // grow back
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const double done = (t - t_start) / span;
+    const double eta = done > 0 ? wall * (1 - done) / done : 0;
+    log->info("step {:5d}  t = {:<10.6g} iterations {:3d}  wall {}  ETA {}", step, t,
+              out.iterations, format_seconds(wall), format_seconds(eta));
+  }
+  res.completed = true;
+  return res;
+}
+
+}  // namespace fsci::core

@@ -1,0 +1,2 @@
+# structure: finite-deformation elastodynamics (total Lagrangian), materials, generalized-alpha.
+fsci_library(structure DEPS fsci::core)
