@@ -14,6 +14,13 @@
 //
 // Defaults: get_*(key, default) writes the default into the tree, so the resolved config shows
 // every value the run used.
+//
+// Typing is strict so a typo never becomes a value: numbers must be plain (not quoted) decimal
+// literals; integers are digits only ("2.5" and "1e3" are rejected); booleans are true/false only
+// (YAML 1.1's yes/no/on/off are rejected with a hint: YAML 1.2 reads them as strings, so a
+// resolved config read elsewhere would change meaning). Paths name sequence elements 0-based:
+// "bodies[1].material.E". error(key, msg) prefixes msg with the dotted path of the key;
+// sequence(key) of an absent key is empty.
 #include <yaml-cpp/yaml.h>
 
 #include <map>
@@ -47,9 +54,16 @@ class ConfigNode {
  public:
   ConfigNode() = default;
   ConfigNode(std::shared_ptr<detail::ConfigState> state, YAML::Node node, std::string path);
+  // YAML::Node's operator= rebinds the *tree* node it refers to (aliasing two keys); these
+  // rebind only the handle, so re-assigning a ConfigNode never edits the config.
+  ConfigNode(const ConfigNode&) = default;
+  ConfigNode(ConfigNode&&) = default;
+  ConfigNode& operator=(const ConfigNode& other);
+  ConfigNode& operator=(ConfigNode&& other);
+  ~ConfigNode() = default;
 
-  const std::string& path() const { return path_; }  // dotted, "" for the root
-  SourceLocation location() const;                    // of this node
+  const std::string& path() const { return path_; }       // dotted, "" for the root
+  SourceLocation location() const;                        // of this node
   SourceLocation location(const std::string& key) const;  // of a child key (or this node)
   [[noreturn]] void error(const std::string& message) const;
   [[noreturn]] void error(const std::string& key, const std::string& message) const;
@@ -60,7 +74,8 @@ class ConfigNode {
   bool has(const std::string& key) const;  // records the key as known
   std::vector<std::string> keys() const;   // in file order; marks none as used
 
-  // Sub-sections. child() requires the key and a mapping; child_or_empty() creates it.
+  // Sub-sections. child() requires the key and a mapping (an empty value counts as an empty
+  // mapping); optional_child() returns nothing when the key is absent.
   ConfigNode child(const std::string& key) const;
   std::optional<ConfigNode> optional_child(const std::string& key) const;
   // Sequence elements (for lists of bodies, boundary conditions, ...).
@@ -97,8 +112,28 @@ class ConfigNode {
   std::shared_ptr<detail::ConfigState> state_;
   YAML::Node node_;
   std::string path_;
+  // The key node's mark (0-based) when this node is the value of a mapping key, else -1:
+  // sections report where their key is written, not where their first child is.
+  int key_line_ = -1, key_column_ = -1;
+
   YAML::Node value(const std::string& key) const;  // records the key
   std::string child_path(const std::string& key) const;
+  void record(const std::string& key) const;
+  detail::ConfigState& state() const;
+  std::optional<SourceLocation> override_location(const std::string& path) const;
+  SourceLocation value_location(const std::string& key) const;
+  SourceLocation self_value_location() const;  // of this node's own value (sequence elements)
+  SourceLocation mark_location(const YAML::Mark& mark) const;
+  [[noreturn]] void missing(const std::string& key) const;
+  void require_map(const char* what) const;
+  void set_default(const std::string& key, const YAML::Node& value) const;
+  YAML::Node required(const std::string& key) const;  // the value, or a missing-key error
+  // The value if given; otherwise writes `def` as the value and returns nothing.
+  std::optional<YAML::Node> given(const std::string& key, const YAML::Node& def) const;
+  ConfigNode make_child(const std::string& key, const YAML::Node& value) const;
+  ConfigNode make_section(const std::string& key, const YAML::Node& value) const;
+  std::vector<double> numbers_of(const YAML::Node& v, const std::string& key, int size,
+                                 const Range& range) const;
 };
 
 class Config {

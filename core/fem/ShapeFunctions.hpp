@@ -45,3 +45,5 @@ Tabulation tabulate(CellType t, const std::vector<double>& xi, const std::vector
                     bool with_hessians = false);
 
 }  // namespace fsci::core
+
+#include "core/fem/ShapeFunctionsImpl.hpp"  // IWYU pragma: export
