@@ -1,7 +1,7 @@
 #pragma once
 // Time series of a mesh and its fields for ParaView: `<name>.h5` holds the arrays, `<name>.xdmf`
-// (XDMF 3) describes them as a temporal collection of uniform grids. The mesh (all volume blocks
-// as one mixed topology) is written once; each write_step() appends point and cell data and
+// (XDMF 3) describes them as a temporal collection of uniform grids. The mesh (one topology of the
+// single cell type, or Mixed when the volume blocks differ) is written once; each write_step() appends point and cell data and
 // rewrites the small XML file, so the files are valid after every step and after a crash.
 //
 // Calling order: XdmfWriter w(dir, "structure", mesh); w.write_step(t, point, cell); ...
