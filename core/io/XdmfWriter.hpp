@@ -1,8 +1,9 @@
 #pragma once
 // Time series of a mesh and its fields for ParaView: `<name>.h5` holds the arrays, `<name>.xdmf`
 // (XDMF 3) describes them as a temporal collection of uniform grids. The mesh (one topology of the
-// single cell type, or Mixed when the volume blocks differ) is written once; each write_step() appends point and cell data and
-// rewrites the small XML file, so the files are valid after every step and after a crash.
+// single cell type, or Mixed when the volume blocks differ) is written once; each write_step()
+// appends point and cell data and rewrites the small XML file, so the files are valid after every
+// step and after a crash.
 //
 // Calling order: XdmfWriter w(dir, "structure", mesh); w.write_step(t, point, cell); ...
 // On restart, XdmfWriter(dir, name, mesh, /*resume_until_time=*/t_checkpoint) reopens the HDF5
@@ -18,9 +19,9 @@
 namespace fsci::core {
 
 struct OutputField {
-  std::string name;         // "displacement", "pressure", ...
-  int components = 1;       // 1 scalar, 2/3 vector (2D vectors are padded to 3), 9 tensor
-  std::vector<double> data; // components values per node (point data) or per cell (cell data)
+  std::string name;          // "displacement", "pressure", ...
+  int components = 1;        // 1 scalar, 2/3 vector (2D vectors are padded to 3), 9 tensor
+  std::vector<double> data;  // components values per node (point data) or per cell (cell data)
 };
 
 class Hdf5File;
