@@ -1,0 +1,139 @@
+#include "core/mesh/MeshFromConfig.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "core/io/MshReader.hpp"
+#include "core/mesh/generators/Shapes.hpp"
+#include "core/mesh/generators/Structured.hpp"
+
+namespace fsci::core {
+
+namespace {
+
+std::vector<std::string> element_words(int dimension) {
+  std::vector<std::string> w;
+  for (CellType t : all_cell_types)
+    if (cell_dim(t) == dimension) w.emplace_back(cell_name(t));
+  return w;
+}
+
+std::array<double, 3> vec3(const std::vector<double>& v) {
+  std::array<double, 3> a{0, 0, 0};
+  for (size_t i = 0; i < v.size() && i < 3; ++i) a[i] = v[i];
+  return a;
+}
+
+}  // namespace
+
+CellType parse_cell_type(const ConfigNode& node, const std::string& key, int dimension) {
+  const std::string w = node.get_word(key, element_words(dimension));
+  CellType t{};
+  cell_type_from_name(w, t);
+  return t;
+}
+
+CellType parse_cell_type(const ConfigNode& node, const std::string& key, int dimension,
+                         CellType def) {
+  const std::string w = node.get_word(key, element_words(dimension), std::string(cell_name(def)));
+  CellType t{};
+  cell_type_from_name(w, t);
+  return t;
+}
+
+Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_dir) {
+  Mesh mesh;
+  if (n.has("file")) {
+    if (n.has("generator")) n.error("file", "give either 'file' or 'generator', not both");
+    std::filesystem::path p = n.get_string("file");
+    if (p.is_relative() && !config_dir.empty()) p = std::filesystem::path(config_dir) / p;
+    if (!std::filesystem::exists(p))
+      n.error("file", "mesh file '" + p.string() + "' does not exist");
+    mesh = read_msh(p.string());
+    if (mesh.dim != dim)
+      n.error("file", "mesh file '" + p.string() + "' is " + std::to_string(mesh.dim) +
+                          "D but the scene has dimension " + std::to_string(dim));
+  } else {
+    const std::vector<std::string> gens2 = {"rectangle", "cooks-membrane", "hollow-square",
+                                            "dfg-channel"};
+    const std::vector<std::string> gens3 = {"box", "torus"};
+    const std::string g = n.get_word("generator", dim == 2 ? gens2 : gens3);
+    if (g == "rectangle") {
+      auto lo = n.get_numbers("lower", {0.0, 0.0}, 2);
+      auto hi = n.get_numbers("upper", {1.0, 1.0}, 2);
+      auto c = n.get_numbers("cells", 2, Range::closed(1, 1e6));
+      auto gr = n.get_numbers("grading", {1.0, 1.0}, 2, Range::positive());
+      if (hi[0] <= lo[0] || hi[1] <= lo[1]) n.error("upper", "upper corner must exceed lower");
+      mesh = make_rectangle(lo[0], lo[1], hi[0], hi[1], static_cast<int>(c[0]),
+                            static_cast<int>(c[1]), parse_cell_type(n, "element", 2), gr[0],
+                            gr[1]);
+    } else if (g == "box") {
+      auto lo = n.get_numbers("lower", {0.0, 0.0, 0.0}, 3);
+      auto hi = n.get_numbers("upper", {1.0, 1.0, 1.0}, 3);
+      auto c = n.get_numbers("cells", 3, Range::closed(1, 1e6));
+      auto gr = n.get_numbers("grading", {1.0, 1.0, 1.0}, 3, Range::positive());
+      for (int i = 0; i < 3; ++i)
+        if (hi[i] <= lo[i]) n.error("upper", "upper corner must exceed lower");
+      mesh = make_box(vec3(lo), vec3(hi),
+                      {static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2])},
+                      parse_cell_type(n, "element", 3), vec3(gr));
+    } else if (g == "cooks-membrane") {
+      mesh = make_cooks_membrane(n.get_int("cells", Range::closed(1, 100000)),
+                                 parse_cell_type(n, "element", 2));
+    } else if (g == "hollow-square") {
+      HollowSquareParams p;
+      auto c = n.get_numbers("center", {0.0, 0.0}, 2);
+      p.center = {c[0], c[1]};
+      p.side = n.get_number("side", p.side, Range::positive());
+      p.thickness = n.get_number("thickness", p.thickness, Range::positive());
+      p.corner_radius = n.get_number("corner_radius", p.corner_radius, Range::non_negative());
+      p.cells_through_thickness =
+          n.get_int("cells_through_thickness", p.cells_through_thickness, Range::closed(1, 1e5));
+      p.cells_along_side = n.get_int("cells_along_side", p.cells_along_side, Range::closed(1, 1e5));
+      p.rotation = n.get_number("rotation_degrees", 0.0) * std::numbers::pi / 180.0;
+      p.type = parse_cell_type(n, "element", 2, p.type);
+      if (2 * p.thickness >= p.side) n.error("thickness", "wall thickness must be < side / 2");
+      if (2 * p.corner_radius > p.side) n.error("corner_radius", "corner radius must be <= side / 2");
+      mesh = make_hollow_square(p);
+    } else if (g == "torus") {
+      TorusParams p;
+      p.center = vec3(n.get_numbers("center", {0.0, 0.0, 0.0}, 3));
+      p.major_radius = n.get_number("major_radius", p.major_radius, Range::positive());
+      p.minor_radius = n.get_number("minor_radius", p.minor_radius, Range::positive());
+      if (p.minor_radius >= p.major_radius)
+        n.error("minor_radius", "tube radius must be smaller than the major radius");
+      p.cells_around = n.get_int("cells_around", p.cells_around, Range::closed(3, 1e5));
+      p.cells_around_tube = n.get_int("cells_around_tube", p.cells_around_tube, Range::closed(4, 1e5));
+      if (p.cells_around_tube % 4 != 0)
+        n.error("cells_around_tube", "must be a multiple of 4 (the tube section is an O-grid)");
+      p.cells_radial = n.get_int("cells_radial", p.cells_radial, Range::closed(1, 1e5));
+      p.rotation_axis = vec3(n.get_numbers("rotation_axis", {0.0, 1.0, 0.0}, 3));
+      p.rotation_angle = n.get_number("rotation_degrees", 0.0) * std::numbers::pi / 180.0;
+      p.type = parse_cell_type(n, "element", 3, p.type);
+      mesh = make_torus(p);
+    } else {  // dfg-channel
+      DfgChannelParams p;
+      p.level = n.get_int("level", p.level, Range::closed(0, 8));
+      p.type = parse_cell_type(n, "element", 2, p.type);
+      mesh = make_dfg_channel(p);
+    }
+  }
+  if (n.has("translate")) {
+    auto t = n.get_numbers("translate", dim);
+    for (int i = 0; i < mesh.num_nodes(); ++i)
+      for (int d = 0; d < dim; ++d) mesh.node(i)[d] += t[d];
+  }
+  auto bad = find_inverted_cells(mesh, 5);
+  if (!bad.empty()) {
+    std::string s = "mesh has " + std::to_string(bad.size()) +
+                    (bad.size() >= 5 ? "+" : "") + " inverted or degenerate cell(s): ";
+    for (const auto& b : bad)
+      s += "block '" + mesh.blocks[b.block].name + "' cell " + std::to_string(b.cell) +
+           " (min det J = " + std::to_string(b.min_detJ) + ") ";
+    n.error(s);
+  }
+  return mesh;
+}
+
+}  // namespace fsci::core
