@@ -1,0 +1,240 @@
+#include "fluid/FluidAssembler.hpp"
+
+#include <stdexcept>
+
+#include "core/fem/Assembler.hpp"
+#include "core/fem/Quadrature.hpp"
+#include "fluid/NavierStokesElement.hpp"
+
+namespace fsci::fluid {
+
+using core::CellType;
+
+core::CellType pressure_cell_type(ElementTechnology tech, CellType velocity) {
+  return tech == ElementTechnology::taylor_hood ? core::linear_cell_type(velocity) : velocity;
+}
+
+bool supports_cell_type(ElementTechnology tech, CellType t, std::string* why) {
+  const bool serendipity = t == CellType::quad8 || t == CellType::hex20;
+  if (serendipity) {
+    if (why) *why = "serendipity cells (quad8, hex20) are not supported; use quad9 or hex27";
+    return false;
+  }
+  if (core::cell_dim(t) < 2) {
+    if (why) *why = "the fluid needs 2D or 3D volume cells";
+    return false;
+  }
+  if (tech == ElementTechnology::taylor_hood && core::cell_order(t) != 2) {
+    if (why) *why = "taylor-hood needs quadratic velocity cells (tri6, quad9, tet10, hex27)";
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+// Calls f.template operator()<TU, TP>() for the (technology, cell type) pair.
+template <class F>
+void dispatch(ElementTechnology tech, CellType t, F&& f) {
+  if (tech == ElementTechnology::taylor_hood) {
+    switch (t) {
+      case CellType::tri6:
+        return f.template operator()<CellType::tri6, CellType::tri3>();
+      case CellType::quad9:
+        return f.template operator()<CellType::quad9, CellType::quad4>();
+      case CellType::tet10:
+        return f.template operator()<CellType::tet10, CellType::tet4>();
+      case CellType::hex27:
+        return f.template operator()<CellType::hex27, CellType::hex8>();
+      default:
+        break;
+    }
+  } else {
+    switch (t) {
+      case CellType::tri3:
+        return f.template operator()<CellType::tri3, CellType::tri3>();
+      case CellType::tri6:
+        return f.template operator()<CellType::tri6, CellType::tri6>();
+      case CellType::quad4:
+        return f.template operator()<CellType::quad4, CellType::quad4>();
+      case CellType::quad9:
+        return f.template operator()<CellType::quad9, CellType::quad9>();
+      case CellType::tet4:
+        return f.template operator()<CellType::tet4, CellType::tet4>();
+      case CellType::tet10:
+        return f.template operator()<CellType::tet10, CellType::tet10>();
+      case CellType::hex8:
+        return f.template operator()<CellType::hex8, CellType::hex8>();
+      case CellType::hex27:
+        return f.template operator()<CellType::hex27, CellType::hex27>();
+      default:
+        break;
+    }
+  }
+  throw std::invalid_argument("fluid: unsupported cell type " + std::string(core::cell_name(t)));
+}
+
+template <class F>
+void dispatch_face(CellType t, F&& f) {
+  switch (t) {
+    case CellType::line2:
+      return f.template operator()<CellType::line2, 2>();
+    case CellType::line3:
+      return f.template operator()<CellType::line3, 2>();
+    case CellType::tri3:
+      return f.template operator()<CellType::tri3, 3>();
+    case CellType::tri6:
+      return f.template operator()<CellType::tri6, 3>();
+    case CellType::quad4:
+      return f.template operator()<CellType::quad4, 3>();
+    case CellType::quad9:
+      return f.template operator()<CellType::quad9, 3>();
+    default:
+      break;
+  }
+  throw std::invalid_argument("fluid: unsupported face type " + std::string(core::cell_name(t)));
+}
+
+}  // namespace
+
+FluidAssembler::FluidAssembler(const core::Mesh& mesh, const core::DofMap& dofs,
+                               ElementTechnology tech, int quadrature_degree)
+    : mesh_(mesh), dofs_(dofs), tech_(tech) {
+  int order = 1;
+  for (const auto& b : mesh.blocks) order = std::max(order, core::cell_order(b.type));
+  // 2p+1 integrates the convective term of affine cells exactly on tensor cells (per variable).
+  degree_ = quadrature_degree > 0 ? quadrature_degree : 2 * order + 1;
+  tabs_.resize(mesh.blocks.size());
+  for (size_t b = 0; b < mesh.blocks.size(); ++b) {
+    const CellType tu = mesh.blocks[b].type;
+    const auto& rule = core::quadrature(tu, degree_);
+    tabs_[b].u = core::tabulate(tu, rule, /*with_hessians=*/true);
+    tabs_[b].p = core::tabulate(pressure_cell_type(tech, tu), rule, false);
+  }
+  for (const auto& [name, fs] : mesh.face_sets) {
+    if (face_tabs_.count(fs.type) || core::cell_dim(fs.type) != mesh.dim - 1) continue;
+    face_tabs_[fs.type] = core::tabulate(fs.type, core::quadrature(fs.type, degree_), false);
+  }
+}
+
+template <CellType TU, CellType TP, class Sink>
+void FluidAssembler::loop(int block, const KernelParams& kp, const State& s,
+                          const std::vector<int>* cells, bool with_matrix, Sink&& sink) const {
+  using E = NavierStokesElement<TU, TP>;
+  constexpr int D = E::D;
+  const core::CellBlock& blk = mesh_.blocks[block];
+  const BlockTab& tab = tabs_[block];
+  const int nq = tab.u.num_points;
+  std::vector<double> body(s.body ? static_cast<size_t>(nq) * D : 0);
+  std::vector<double> R(E::N), K(with_matrix ? E::N * E::N : 0);
+  int gd[E::N];
+  double X[E::NU * D], u[E::NV], p[E::NP], h[E::NV];
+  typename E::Data data;
+  data.X = X;
+  data.u = u;
+  data.p = p;
+  data.hist = s.hist ? h : nullptr;
+  data.body = s.body ? body.data() : nullptr;
+  const int ncells = cells ? static_cast<int>(cells->size()) : blk.num_cells();
+  for (int ci = 0; ci < ncells; ++ci) {
+    const int c = cells ? (*cells)[ci] : ci;
+    auto nodes = blk.cell(c);
+    dofs_.cell_dofs(nodes, TU, gd);
+    for (int a = 0; a < E::NU; ++a)
+      for (int i = 0; i < D; ++i) X[a * D + i] = mesh_.node(nodes[a])[i];
+    for (int k = 0; k < E::NV; ++k) u[k] = (*s.x)[gd[k]];
+    for (int k = 0; k < E::NP; ++k) p[k] = (*s.x)[gd[E::NV + k]];
+    if (s.hist)
+      for (int k = 0; k < E::NV; ++k) h[k] = (*s.hist)[gd[k]];
+    if (s.body) {
+      for (int q = 0; q < nq; ++q) {
+        double xq[3] = {0, 0, 0};
+        const double* Nq = tab.u.values(q);
+        for (int a = 0; a < E::NU; ++a)
+          for (int i = 0; i < D; ++i) xq[i] += Nq[a] * X[a * D + i];
+        for (int i = 0; i < D; ++i) body[q * D + i] = (*s.body)[i](xq, s.time);
+      }
+    }
+    std::fill(R.begin(), R.end(), 0.0);
+    if (with_matrix) std::fill(K.begin(), K.end(), 0.0);
+    E::evaluate(kp, tab.u, tab.p, data, R.data(), with_matrix ? K.data() : nullptr);
+    sink(std::span<const int>(gd, E::N), R.data(), with_matrix ? K.data() : nullptr);
+  }
+}
+
+void FluidAssembler::assemble(const KernelParams& kp, const State& s, core::SparseMatrix* K,
+                              Eigen::VectorXd* r) const {
+  std::vector<int> eqs;
+  for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b) {
+    dispatch(tech_, mesh_.blocks[b].type, [&]<CellType TU, CellType TP>() {
+      eqs.resize(NavierStokesElement<TU, TP>::N);
+      loop<TU, TP>(b, kp, s, nullptr, K != nullptr,
+                   [&](std::span<const int> gd, const double* Re, const double* Ke) {
+                     const int n = static_cast<int>(gd.size());
+                     for (int i = 0; i < n; ++i) eqs[i] = dofs_.equation(gd[i]);
+                     if (K) K->add(eqs, Ke);
+                     if (r)
+                       for (int i = 0; i < n; ++i)
+                         if (eqs[i] >= 0) (*r)[eqs[i]] += Re[i];
+                   });
+    });
+  }
+}
+
+void FluidAssembler::cell_residuals(const KernelParams& kp, const State& s,
+                                    const std::vector<std::pair<int, int>>& cells,
+                                    Eigen::VectorXd& r_all) const {
+  for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b) {
+    std::vector<int> list;
+    for (const auto& [cb, c] : cells)
+      if (cb == b) list.push_back(c);
+    if (list.empty()) continue;
+    dispatch(tech_, mesh_.blocks[b].type, [&]<CellType TU, CellType TP>() {
+      loop<TU, TP>(b, kp, s, &list, false,
+                   [&](std::span<const int> gd, const double* Re, const double*) {
+                     for (size_t i = 0; i < gd.size(); ++i) r_all[gd[i]] += Re[i];
+                   });
+    });
+  }
+}
+
+template <CellType TF, int D>
+void FluidAssembler::traction_loop(const core::CellBlock& faces,
+                                   const std::vector<core::Expression>& value, double t,
+                                   Eigen::VectorXd* r_eq, Eigen::VectorXd* r_all) const {
+  using F = TractionFace<TF, D>;
+  const core::Tabulation& tab = face_tabs_.at(TF);
+  const int nq = tab.num_points;
+  std::vector<double> h(static_cast<size_t>(nq) * D);
+  double X[F::NF * D], R[F::NF * D];
+  for (int f = 0; f < faces.num_cells(); ++f) {
+    auto nodes = faces.cell(f);
+    for (int a = 0; a < F::NF; ++a)
+      for (int i = 0; i < D; ++i) X[a * D + i] = mesh_.node(nodes[a])[i];
+    for (int q = 0; q < nq; ++q) {
+      double xq[3] = {0, 0, 0};
+      const double* Nq = tab.values(q);
+      for (int a = 0; a < F::NF; ++a)
+        for (int i = 0; i < D; ++i) xq[i] += Nq[a] * X[a * D + i];
+      for (int i = 0; i < D; ++i) h[q * D + i] = value[i](xq, t);
+    }
+    std::fill(R, R + F::NF * D, 0.0);
+    F::evaluate(tab, X, h.data(), R);
+    for (int a = 0; a < F::NF; ++a)
+      for (int i = 0; i < D; ++i) {
+        const int g = dofs_.dof(0, nodes[a], i);
+        if (r_all) (*r_all)[g] += R[a * D + i];
+        const int e = dofs_.equation(g);
+        if (r_eq && e >= 0) (*r_eq)[e] += R[a * D + i];
+      }
+  }
+}
+
+void FluidAssembler::add_traction(const core::CellBlock& faces,
+                                  const std::vector<core::Expression>& value, double t,
+                                  Eigen::VectorXd* r_eq, Eigen::VectorXd* r_all) const {
+  dispatch_face(faces.type,
+                [&]<CellType TF, int D>() { traction_loop<TF, D>(faces, value, t, r_eq, r_all); });
+}
+
+}  // namespace fsci::fluid

@@ -1,0 +1,79 @@
+#pragma once
+// The element loops of the fluid field: gathers element values from the global state, calls
+// the stateless kernels (NavierStokesElement, TractionFace) with cached tabulations and
+// scatters the results. It owns no state of the flow: the field passes the state each time.
+//
+// Calling order:
+//   FluidAssembler as(mesh, dofs, technology, quadrature_degree);   // tabulations built here
+//   as.assemble(params, state, &K, &r);                   // free equations only (Newton)
+//   as.add_traction(face_set, h, t, &r, nullptr);         // Neumann data
+//   as.cell_residuals(params, state, cells, r_all);       // all DOFs (reaction forces)
+//
+// Supported cells: stabilized tri3, tri6, quad4, quad9, tet4, tet10, hex8, hex27 (equal order);
+// taylor-hood tri6/tri3, quad9/quad4, tet10/tet4, hex27/hex8.
+#include <Eigen/Dense>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/expr/Expression.hpp"
+#include "core/fem/DofMap.hpp"
+#include "core/fem/ShapeFunctions.hpp"
+#include "core/la/SparseMatrix.hpp"
+#include "core/mesh/Mesh.hpp"
+#include "fluid/FluidParams.hpp"
+
+namespace fsci::fluid {
+
+// The pressure cell type that goes with a velocity cell type.
+core::CellType pressure_cell_type(ElementTechnology tech, core::CellType velocity);
+// Whether the technology supports the cell type (and why not, for error messages).
+bool supports_cell_type(ElementTechnology tech, core::CellType t, std::string* why = nullptr);
+
+class FluidAssembler {
+ public:
+  struct State {
+    const Eigen::VectorXd* x = nullptr;     // all DOFs (velocity and pressure)
+    const Eigen::VectorXd* hist = nullptr;  // all DOFs; velocity entries = h (nullptr: zero)
+    double time = 0.0;                      // for the body force
+    const std::vector<core::Expression>* body = nullptr;  // D components, or nullptr
+  };
+
+  FluidAssembler(const core::Mesh& mesh, const core::DofMap& dofs, ElementTechnology tech,
+                 int quadrature_degree);
+
+  // K over free equations (pattern from core::build_pattern), r over free equations. Either
+  // may be null. Both are added to (zero them first).
+  void assemble(const KernelParams& kp, const State& s, core::SparseMatrix* K,
+                Eigen::VectorXd* r) const;
+  // Element residuals of the listed cells (block, cell), added into r_all indexed by global DOF.
+  void cell_residuals(const KernelParams& kp, const State& s,
+                      const std::vector<std::pair<int, int>>& cells, Eigen::VectorXd& r_all) const;
+  // -(v, h) over the faces; h = value (D expressions of x, y, z, t) at time t. Into r_eq (by
+  // equation) and/or r_all (by global DOF).
+  void add_traction(const core::CellBlock& faces, const std::vector<core::Expression>& value,
+                    double t, Eigen::VectorXd* r_eq, Eigen::VectorXd* r_all) const;
+
+  int quadrature_degree() const { return degree_; }
+
+ private:
+  struct BlockTab {
+    core::Tabulation u, p;
+  };
+  const core::Mesh& mesh_;
+  const core::DofMap& dofs_;
+  ElementTechnology tech_;
+  int degree_ = 0;
+  std::vector<BlockTab> tabs_;                            // per mesh block
+  std::map<core::CellType, core::Tabulation> face_tabs_;  // per face cell type
+
+  template <core::CellType TU, core::CellType TP, class Sink>
+  void loop(int block, const KernelParams& kp, const State& s, const std::vector<int>* cells,
+            bool with_matrix, Sink&& sink) const;
+  template <core::CellType TF, int D>
+  void traction_loop(const core::CellBlock& faces, const std::vector<core::Expression>& value,
+                     double t, Eigen::VectorXd* r_eq, Eigen::VectorXd* r_all) const;
+};
+
+}  // namespace fsci::fluid

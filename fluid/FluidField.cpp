@@ -1,0 +1,365 @@
+#include "fluid/FluidField.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "core/fem/Assembler.hpp"
+#include "core/io/XdmfWriter.hpp"
+#include "core/log/Log.hpp"
+#include "core/mesh/PointLocator.hpp"
+#include "fluid/FluidAssembler.hpp"
+
+namespace fsci::fluid {
+
+// Newton's view of the field: residual and Jacobian at the current iterate, increments on the
+// free DOFs.
+class FluidField::System : public core::NewtonSystem {
+ public:
+  explicit System(FluidField& f) : f_(f) {}
+  void evaluate(Eigen::VectorXd& r, core::SparseMatrix* J) override {
+    f_.evaluate(r, J);
+    if (J && f_.picard_left_ > 0) --f_.picard_left_;
+  }
+  void apply_increment(const Eigen::VectorXd& dx, double scale) override {
+    for (size_t e = 0; e < f_.free_dofs_.size(); ++e) f_.x_[f_.free_dofs_[e]] += scale * dx[e];
+  }
+
+ private:
+  FluidField& f_;
+};
+
+FluidField::FluidField(FluidConfig config) : cfg_(std::move(config)) {
+  const core::Mesh& mesh = cfg_.mesh;
+  const int dim = cfg_.dim;
+  dofs_.add_field({"velocity", dim, core::NodeSubset::all});
+  dofs_.add_field({"pressure", 1,
+                   cfg_.technology == ElementTechnology::taylor_hood ? core::NodeSubset::vertices
+                                                                     : core::NodeSubset::all});
+  dofs_.distribute(mesh);
+
+  // Dirichlet DOFs; a later entry overrides an earlier one on shared nodes.
+  std::vector<const core::Expression*> owner(dofs_.num_dofs(), nullptr);
+  std::vector<int> owner_node(dofs_.num_dofs(), -1);
+  for (const auto& bc : cfg_.dirichlet)
+    for (int n : bc.nodes)
+      for (int i = 0; i < dim; ++i)
+        if (bc.value[i]) {
+          const int d = dofs_.dof(0, n, i);
+          if (d < 0) continue;
+          owner[d] = &*bc.value[i];
+          owner_node[d] = n;
+        }
+  if (cfg_.pressure_fix_position) {
+    const auto& p = *cfg_.pressure_fix_position;
+    double best = std::numeric_limits<double>::max();
+    int bn = -1;
+    for (int n = 0; n < mesh.num_nodes(); ++n) {
+      if (!dofs_.node_has_field(1, n)) continue;
+      double d2 = 0;
+      for (int i = 0; i < dim; ++i) d2 += std::pow(mesh.node(n)[i] - p[i], 2);
+      if (d2 < best) best = d2, bn = n;
+    }
+    if (bn >= 0) {
+      owner[dofs_.dof(1, bn, 0)] = &cfg_.pressure_fix_value;
+      owner_node[dofs_.dof(1, bn, 0)] = bn;
+    }
+  }
+  for (int d = 0; d < dofs_.num_dofs(); ++d)
+    if (owner[d]) {
+      dofs_.constrain(d);
+      bc_dofs_.push_back({d, owner_node[d], owner[d]});
+    }
+  dofs_.number_equations();
+  free_dofs_.assign(dofs_.num_equations(), -1);
+  for (int d = 0; d < dofs_.num_dofs(); ++d)
+    if (dofs_.equation(d) >= 0) free_dofs_[dofs_.equation(d)] = d;
+  for (int n = 0; n < mesh.num_nodes(); ++n) {
+    for (int i = 0; i < dim; ++i) {
+      const int d = dofs_.dof(0, n, i);
+      if (d >= 0 && dofs_.equation(d) >= 0) vel_eqs_.push_back(dofs_.equation(d));
+    }
+    const int d = dofs_.dof(1, n, 0);
+    if (d >= 0 && dofs_.equation(d) >= 0) p_eqs_.push_back(dofs_.equation(d));
+  }
+  core::build_pattern(mesh, dofs_, J_);
+
+  assembler_ =
+      std::make_unique<FluidAssembler>(mesh, dofs_, cfg_.technology, cfg_.quadrature_degree);
+  newton_ = std::make_unique<core::NewtonSolver>(cfg_.newton, core::make_linear_solver(cfg_.linear),
+                                                 "fluid.newton");
+  system_ = std::make_unique<System>(*this);
+
+  // Reaction-force cells: every cell with a node on the monitored boundary.
+  for (const auto& fm : cfg_.forces) {
+    std::vector<char> on(mesh.num_nodes(), 0);
+    for (int n : fm.nodes) on[n] = 1;
+    std::vector<std::pair<int, int>> cells;
+    for (int b = 0; b < static_cast<int>(mesh.blocks.size()); ++b)
+      for (int c = 0; c < mesh.blocks[b].num_cells(); ++c) {
+        bool touch = false;
+        for (int n : mesh.blocks[b].cell(c)) touch = touch || on[n];
+        if (touch) cells.emplace_back(b, c);
+      }
+    force_cells_.push_back(std::move(cells));
+  }
+  forces_.assign(cfg_.forces.size(), {0, 0, 0});
+  if (!cfg_.points.empty()) locator_ = std::make_unique<core::PointLocator>(mesh, 1e-8);
+  point_values_.assign(cfg_.points.size(), std::numeric_limits<double>::quiet_NaN());
+
+  // Initial state at t_start.
+  x_ = Eigen::VectorXd::Zero(dofs_.num_dofs());
+  for (int n = 0; n < mesh.num_nodes(); ++n) {
+    const double* X = mesh.node(n);
+    if (!cfg_.initial_velocity.empty())
+      for (int i = 0; i < dim; ++i) {
+        const int d = dofs_.dof(0, n, i);
+        if (d >= 0) x_[d] = cfg_.initial_velocity[i](X, cfg_.t_start);
+      }
+    const int d = dofs_.dof(1, n, 0);
+    if (d >= 0 && cfg_.initial_pressure) x_[d] = (*cfg_.initial_pressure)(X, cfg_.t_start);
+  }
+  t_n_ = t_new_ = cfg_.t_start;
+  apply_dirichlet(cfg_.t_start);
+  x_n_ = x_;
+  x_nm1_ = x_;
+  udot_n_ = Eigen::VectorXd::Zero(dofs_.num_dofs());
+  hist_ = Eigen::VectorXd::Zero(dofs_.num_dofs());
+  kp_ = kernel_params();
+  core::logger("fluid")->info(
+      "{} nodes, {} DOFs ({} free), {} cells, {} elements, quadrature degree {}", mesh.num_nodes(),
+      dofs_.num_dofs(), dofs_.num_equations(), mesh.num_cells(),
+      cfg_.technology == ElementTechnology::taylor_hood ? "Taylor-Hood" : "stabilized",
+      assembler_->quadrature_degree());
+}
+
+FluidField::~FluidField() = default;
+
+KernelParams FluidField::kernel_params() const {
+  KernelParams kp;
+  kp.density = cfg_.density;
+  kp.viscosity = cfg_.viscosity;
+  kp.form = cfg_.viscous_form;
+  kp.stab = cfg_.stabilization;
+  return kp;
+}
+
+void FluidField::apply_dirichlet(double t) {
+  for (const auto& b : bc_dofs_) x_[b.dof] = (*b.value)(cfg_.mesh.node(b.node), t);
+}
+
+void FluidField::prepare_step(double t_new, double dt) {
+  t_new_ = t_new;
+  dt_ = dt;
+  const bool tau_convective = kp_.tau_convective;
+  kp_ = kernel_params();
+  kp_.tau_convective = tau_convective;
+  has_hist_ = false;
+  const bool first = steps_done_ == 0 && cfg_.start_with_backward_euler;
+  if (cfg_.scheme == TimeScheme::theta || cfg_.scheme == TimeScheme::bdf2) {
+    if (!(dt > 0)) throw std::invalid_argument("fluid: transient step needs dt > 0");
+    has_hist_ = true;
+    const int nv = dofs_.num_dofs();
+    if (cfg_.scheme == TimeScheme::theta || first || steps_done_ == 0) {
+      const double th = (cfg_.scheme == TimeScheme::theta && !first) ? cfg_.theta : 1.0;
+      kp_.alpha0 = 1.0 / (th * dt);
+      for (int d = 0; d < nv; ++d) hist_[d] = x_n_[d] * kp_.alpha0 + (1 - th) / th * udot_n_[d];
+    } else {
+      const double w = dt / dt_prev_;
+      kp_.alpha0 = (1 + 2 * w) / ((1 + w) * dt);
+      for (int d = 0; d < nv; ++d)
+        hist_[d] = ((1 + w) * x_n_[d] - w * w / (1 + w) * x_nm1_[d]) / dt;
+    }
+    kp_.tau_dt = cfg_.stabilization.include_dt ? dt : 0.0;
+  }
+  x_ = x_n_;
+  // Linear extrapolation in time as the Newton predictor of transient steps (saves about one
+  // iteration per step); stationary continuation starts from the last solution.
+  if (has_hist_ && steps_done_ > 0 && dt_prev_ > 0) x_ += (dt / dt_prev_) * (x_n_ - x_nm1_);
+  apply_dirichlet(t_new);
+}
+
+void FluidField::evaluate(Eigen::VectorXd& r, core::SparseMatrix* J) {
+  KernelParams kp = kp_;
+  kp.newton = cfg_.linearization == Linearization::newton && picard_left_ == 0;
+  kp.convection = !stokes_mode_;
+  r.setZero(dofs_.num_equations());
+  if (J) J->set_zero();
+  FluidAssembler::State s;
+  s.x = &x_;
+  s.hist = has_hist_ ? &hist_ : nullptr;
+  s.time = t_new_;
+  s.body = cfg_.body_force.empty() ? nullptr : &cfg_.body_force;
+  assembler_->assemble(kp, s, J, &r);
+  for (const auto& tr : cfg_.traction)
+    assembler_->add_traction(*cfg_.mesh.find_face_set(tr.boundary), tr.value, t_new_, &r, nullptr);
+}
+
+core::SolveReport FluidField::solve_step(const core::InterfaceData&, core::InterfaceData&) {
+  auto log = core::logger("fluid");
+  core::SolveReport rep;
+  if (cfg_.stokes_initial_guess && steps_done_ == 0) {
+    // One linear Stokes solve from the Dirichlet data: a divergence-free start for Newton.
+    stokes_mode_ = true;
+    Eigen::VectorXd r, dx(dofs_.num_equations());
+    evaluate(r, &J_);
+    stokes_mode_ = false;
+    try {
+      newton_->linear_solver().factorize(J_);
+      newton_->linear_solver().solve(r, dx);
+    } catch (const core::LinearSolverError& e) {
+      rep.failure = std::string("fluid: Stokes initial guess failed: ") + e.what();
+      return rep;
+    }
+    system_->apply_increment(dx, -1.0);
+  }
+  picard_left_ = cfg_.picard_iterations;
+  last_newton_ = newton_->solve(*system_, J_);
+  picard_left_ = 0;
+  rep.converged = last_newton_.converged;
+  rep.iterations = last_newton_.iterations;
+  last_iterations_ = last_newton_.iterations;
+  if (!rep.converged) rep.failure = "fluid: " + last_newton_.failure;
+  log->debug("fluid step t = {}: {} iterations, |r| = {:.3e}", t_new_, rep.iterations,
+             last_newton_.residual_norms.empty() ? 0.0 : last_newton_.residual_norms.back());
+  return rep;
+}
+
+void FluidField::commit_step() {
+  if (has_hist_) {
+    udot_n_ = kp_.alpha0 * x_ - hist_;
+    for (int n = 0; n < cfg_.mesh.num_nodes(); ++n) {
+      const int d = dofs_.dof(1, n, 0);
+      if (d >= 0) udot_n_[d] = 0;
+    }
+  } else {
+    udot_n_.setZero();
+  }
+  x_nm1_ = x_n_;
+  x_n_ = x_;
+  dt_prev_ = dt_;
+  t_n_ = t_new_;
+  ++steps_done_;
+  compute_monitors();
+}
+
+void FluidField::reject_step() {
+  x_ = x_n_;
+  t_new_ = t_n_;
+}
+
+std::array<double, 3> FluidField::reaction_force(const std::vector<int>& nodes) const {
+  std::vector<char> on(cfg_.mesh.num_nodes(), 0);
+  for (int n : nodes) on[n] = 1;
+  std::vector<std::pair<int, int>> cells;
+  for (int b = 0; b < static_cast<int>(cfg_.mesh.blocks.size()); ++b)
+    for (int c = 0; c < cfg_.mesh.blocks[b].num_cells(); ++c) {
+      bool touch = false;
+      for (int n : cfg_.mesh.blocks[b].cell(c)) touch = touch || on[n];
+      if (touch) cells.emplace_back(b, c);
+    }
+  Eigen::VectorXd r_all = Eigen::VectorXd::Zero(dofs_.num_dofs());
+  FluidAssembler::State s;
+  s.x = &x_;
+  s.hist = has_hist_ ? &hist_ : nullptr;
+  s.time = t_new_;
+  s.body = cfg_.body_force.empty() ? nullptr : &cfg_.body_force;
+  assembler_->cell_residuals(kp_, s, cells, r_all);
+  for (const auto& tr : cfg_.traction)
+    assembler_->add_traction(*cfg_.mesh.find_face_set(tr.boundary), tr.value, t_new_, nullptr,
+                             &r_all);
+  // The residual at a Dirichlet node is what the boundary does on the fluid (n.sigma with the
+  // fluid's outward normal); the force of the fluid on the boundary is its negative.
+  std::array<double, 3> F{0, 0, 0};
+  for (int n : nodes)
+    for (int i = 0; i < cfg_.dim; ++i) F[i] -= r_all[dofs_.dof(0, n, i)];
+  return F;
+}
+
+void FluidField::compute_monitors() {
+  for (size_t m = 0; m < cfg_.forces.size(); ++m) forces_[m] = reaction_force(cfg_.forces[m].nodes);
+  if (!cfg_.points.empty()) {
+    const auto p = nodal_pressure();
+    const auto u = nodal_velocity();
+    for (size_t k = 0; k < cfg_.points.size(); ++k) {
+      const auto& pm = cfg_.points[k];
+      auto loc = locator_->locate(pm.position);
+      double v = std::numeric_limits<double>::quiet_NaN();
+      if (loc) {
+        if (pm.quantity == PointQuantity::pressure) {
+          locator_->evaluate(*loc, p, 1, &v);
+        } else {
+          double uv[3] = {0, 0, 0};
+          locator_->evaluate(*loc, u, cfg_.dim, uv);
+          v = uv[static_cast<int>(pm.quantity) - 1];
+        }
+      }
+      point_values_[k] = v;
+    }
+  }
+}
+
+std::array<double, 3> FluidField::force(const std::string& prefix) const {
+  for (size_t m = 0; m < cfg_.forces.size(); ++m)
+    if (cfg_.forces[m].prefix == prefix) return forces_[m];
+  throw std::invalid_argument("fluid: no force monitor with prefix '" + prefix + "'");
+}
+
+std::vector<std::string> FluidField::monitor_columns() const {
+  std::vector<std::string> cols;
+  for (const auto& f : cfg_.forces) {
+    for (const char* c : {"drag", "lift"}) cols.push_back(f.prefix + c);
+    if (cfg_.dim == 3) cols.push_back(f.prefix + "side");
+    for (const char* c : {"c_d", "c_l"}) cols.push_back(f.prefix + c);
+    if (cfg_.dim == 3) cols.push_back(f.prefix + "c_s");
+  }
+  for (const auto& p : cfg_.points) cols.push_back(p.name);
+  cols.push_back("fluid_iterations");
+  return cols;
+}
+
+void FluidField::monitor(std::map<std::string, double>& row) const {
+  for (size_t m = 0; m < cfg_.forces.size(); ++m) {
+    const auto& f = cfg_.forces[m];
+    const auto& F = forces_[m];
+    const double q = 0.5 * cfg_.density * f.reference_velocity * f.reference_velocity *
+                     f.reference_length * f.depth;
+    row[f.prefix + "drag"] = F[0];
+    row[f.prefix + "lift"] = F[1];
+    row[f.prefix + "c_d"] = F[0] / q;
+    row[f.prefix + "c_l"] = F[1] / q;
+    if (cfg_.dim == 3) {
+      row[f.prefix + "side"] = F[2];
+      row[f.prefix + "c_s"] = F[2] / q;
+    }
+  }
+  for (size_t k = 0; k < cfg_.points.size(); ++k) row[cfg_.points[k].name] = point_values_[k];
+  row["fluid_iterations"] = last_iterations_;
+}
+
+FluidField::Blocks FluidField::jacobian_blocks() const {
+  const int ne = dofs_.num_equations();
+  std::vector<int> which(ne, 0), local(ne, 0);
+  for (size_t k = 0; k < vel_eqs_.size(); ++k) which[vel_eqs_[k]] = 0, local[vel_eqs_[k]] = k;
+  for (size_t k = 0; k < p_eqs_.size(); ++k) which[p_eqs_[k]] = 1, local[p_eqs_[k]] = k;
+  using T = Eigen::Triplet<double>;
+  std::vector<T> t[4];
+  const auto& A = J_.eigen();
+  for (int c = 0; c < A.outerSize(); ++c)
+    for (core::SparseMatrixType::InnerIterator it(A, c); it; ++it) {
+      const int r = static_cast<int>(it.row());
+      t[which[r] * 2 + which[c]].emplace_back(local[r], local[c], it.value());
+    }
+  const int nu = static_cast<int>(vel_eqs_.size()), np = static_cast<int>(p_eqs_.size());
+  Blocks b;
+  b.uu.resize(nu, nu);
+  b.up.resize(nu, np);
+  b.pu.resize(np, nu);
+  b.pp.resize(np, np);
+  b.uu.setFromTriplets(t[0].begin(), t[0].end());
+  b.up.setFromTriplets(t[1].begin(), t[1].end());
+  b.pu.setFromTriplets(t[2].begin(), t[2].end());
+  b.pp.setFromTriplets(t[3].begin(), t[3].end());
+  return b;
+}
+
+}  // namespace fsci::fluid

@@ -1,0 +1,130 @@
+#pragma once
+// The fluid field: incompressible Navier-Stokes on a fixed (body-fitted) mesh, stationary or
+// transient (one-step-theta, BDF2), Newton or Picard, with Dirichlet, traction and do-nothing
+// boundaries, a body force, reaction forces on named boundaries and point probes.
+//
+// Calling order (core::Field):
+//   FluidField f(parse_fluid_config(node, ctx));    // DOFs, pattern, tabulations, solvers
+//   f.open_output(dir, resume, t)
+//   per step: f.prepare_step(t_new, dt); f.solve_step(in, out); f.commit_step() | reject_step();
+//             f.monitor(row); f.write_output(t_new)
+//   f.save(cp) / f.load(cp) for a bitwise restart.
+// A stationary problem is one step with the stationary scheme (dt unused); several steps form
+// a continuation in the Dirichlet data (e.g. ramped with t).
+//
+// Time discretization (velocity u, pressure p at t_n+1; h collects the history):
+//   stationary        0
+//   one-step-theta    (u - u_n)/(theta dt) - (1-theta)/theta du_n/dt   (paper eq. 23; the first
+//                      step is backward Euler unless start: direct; du/dt is stored each step)
+//   BDF2              (3u - 4u_n + u_n-1)/(2 dt) for constant dt, the variable-step formula
+//                      otherwise; the first step is backward Euler
+// All Dirichlet data, tractions and body forces are evaluated at t_n+1.
+//
+// Monolithic access: the residual and Jacobian over free equations (evaluate()), and the
+// Jacobian split into velocity and pressure blocks A_uu, A_up, A_pu, A_pp (jacobian_blocks()).
+#include <Eigen/Dense>
+#include <memory>
+
+#include "core/fem/DofMap.hpp"
+#include "core/field/Field.hpp"
+#include "core/la/SparseMatrix.hpp"
+#include "core/nonlinear/NewtonSolver.hpp"
+#include "fluid/FluidConfig.hpp"
+
+namespace fsci::core {
+class PointLocator;
+class XdmfWriter;
+}  // namespace fsci::core
+
+namespace fsci::fluid {
+
+class FluidAssembler;
+
+class FluidField : public core::Field {
+ public:
+  explicit FluidField(FluidConfig config);
+  ~FluidField() override;
+  FluidField(const FluidField&) = delete;
+  FluidField& operator=(const FluidField&) = delete;
+
+  // core::Field
+  std::string name() const override { return "fluid"; }
+  void prepare_step(double t_new, double dt) override;
+  core::SolveReport solve_step(const core::InterfaceData& input,
+                               core::InterfaceData& output) override;
+  void commit_step() override;
+  void reject_step() override;
+  std::vector<std::string> monitor_columns() const override;
+  void monitor(std::map<std::string, double>& row) const override;
+  void open_output(const std::string& dir, bool resume, double resume_time) override;
+  void write_output(double t) override;
+  void save(core::Checkpoint& cp) const override;
+  void load(const core::Checkpoint& cp) override;
+
+  // Typed access (tests, monolithic coupling).
+  const FluidConfig& config() const { return cfg_; }
+  const core::Mesh& mesh() const { return cfg_.mesh; }
+  const core::DofMap& dofs() const { return dofs_; }
+  int num_dofs() const { return dofs_.num_dofs(); }
+  const Eigen::VectorXd& state() const { return x_; }  // all DOFs, current iterate
+  void set_state(const Eigen::VectorXd& x) { x_ = x; }
+  double time() const { return t_new_; }
+  // Residual (and Jacobian if J) over free equations at the current iterate, as Newton sees it.
+  void evaluate(Eigen::VectorXd& r, core::SparseMatrix* J);
+  core::SparseMatrix& jacobian() { return J_; }
+  // Kernel parameters of the current step (tests may switch tau_convective off).
+  KernelParams& kernel_parameters() { return kp_; }
+  struct Blocks {
+    core::SparseMatrixType uu, up, pu, pp;
+  };
+  // The last assembled Jacobian split by the velocity / pressure equations.
+  Blocks jacobian_blocks() const;
+  const std::vector<int>& velocity_equations() const { return vel_eqs_; }
+  const std::vector<int>& pressure_equations() const { return p_eqs_; }
+  // Nodal fields (pressure interpolated to the non-vertex nodes for Taylor-Hood).
+  std::vector<double> nodal_velocity() const;  // dim per node
+  std::vector<double> nodal_pressure() const;
+  // Forces of the monitor with this prefix at the last committed step (x, y, z).
+  std::array<double, 3> force(const std::string& prefix = "") const;
+  // Reaction force on the nodes at the current iterate (computed now).
+  std::array<double, 3> reaction_force(const std::vector<int>& nodes) const;
+  const core::NewtonResult& last_newton() const { return last_newton_; }
+
+ private:
+  class System;
+  FluidConfig cfg_;
+  core::DofMap dofs_;
+  std::unique_ptr<FluidAssembler> assembler_;
+  std::unique_ptr<core::NewtonSolver> newton_;
+  std::unique_ptr<System> system_;
+  std::unique_ptr<core::PointLocator> locator_;
+  std::unique_ptr<core::XdmfWriter> writer_;
+  core::SparseMatrix J_;
+  KernelParams kp_;
+
+  struct BcDof {
+    int dof, node;
+    const core::Expression* value;
+  };
+  std::vector<BcDof> bc_dofs_;
+  std::vector<int> free_dofs_;  // equation -> global DOF
+  std::vector<int> vel_eqs_, p_eqs_;
+  std::vector<std::vector<std::pair<int, int>>> force_cells_;  // per force monitor
+
+  Eigen::VectorXd x_, x_n_, x_nm1_, udot_n_, hist_;
+  bool has_hist_ = false;
+  double t_n_ = 0, t_new_ = 0, dt_ = 0, dt_prev_ = 0;
+  int steps_done_ = 0;
+  bool stokes_mode_ = false;
+  int picard_left_ = 0;
+  core::NewtonResult last_newton_;
+  std::vector<std::array<double, 3>> forces_;  // per monitor, last committed step
+  std::vector<double> point_values_;
+  int last_iterations_ = 0;
+
+  void apply_dirichlet(double t);
+  void compute_monitors();
+  KernelParams kernel_params() const;
+};
+
+}  // namespace fsci::fluid
