@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/util/Allocator.hpp"
 #include "coupling/Simulation.hpp"
 
 namespace {
@@ -58,6 +59,7 @@ int bad_usage(const std::string& msg, const char* help) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fsci::core::keep_freed_memory_mapped();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     std::cerr << kUsage;

@@ -8,11 +8,12 @@ namespace fsci::core {
 
 void keep_freed_memory_mapped() {
 #if defined(__GLIBC__)
-  // 1 GiB: blocks below this come from the heap (brk), which is never unmapped while the
-  // trim threshold is not reached; the heap can still grow to any size.
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  // No mmap'ed blocks at all (the mmap threshold caps at 32 MiB, and bigger solver workspaces
+  // matter most): everything comes from the heap, which is trimmed back to the kernel only
+  // when more than 1 GiB sits free at its top.
+  mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  mallopt(M_TOP_PAD, 64 << 20);
+  mallopt(M_TOP_PAD, 16 << 20);
 #endif
 }
 
