@@ -1,0 +1,147 @@
+#include "core/la/CholmodSolver.hpp"
+
+#include <cholmod.h>
+
+#include <string>
+#include <type_traits>
+
+namespace fsci::core {
+
+static_assert(std::is_same_v<SuiteSparse_long, std::int64_t>,
+              "SuiteSparse_long must be std::int64_t on this platform");
+
+namespace {
+
+const char* cholmod_reason(int status) {
+  switch (status) {
+    case CHOLMOD_NOT_INSTALLED:
+      return "method not installed";
+    case CHOLMOD_OUT_OF_MEMORY:
+      return "out of memory";
+    case CHOLMOD_TOO_LARGE:
+      return "integer overflow (problem too large)";
+    case CHOLMOD_INVALID:
+      return "invalid input";
+    case CHOLMOD_GPU_PROBLEM:
+      return "GPU error";
+    case CHOLMOD_NOT_POSDEF:
+      return "matrix not positive definite";
+    case CHOLMOD_DSMALL:
+      return "tiny diagonal entry in the factor";
+    default:
+      return "unknown status";
+  }
+}
+
+[[noreturn]] void fail(const char* what, int status) {
+  throw LinearSolverError(std::string("CHOLMOD ") + what + ": " + cholmod_reason(status) +
+                          " (status " + std::to_string(status) + ")");
+}
+
+}  // namespace
+
+struct CholmodSolver::Impl {
+  cholmod_common common;
+  cholmod_factor* L = nullptr;
+  // solve2 keeps the solution and its workspaces allocated between calls.
+  cholmod_dense* X = nullptr;
+  cholmod_dense* Y = nullptr;
+  cholmod_dense* E = nullptr;
+
+  Impl() {
+    cholmod_l_start(&common);
+    common.supernodal = CHOLMOD_SUPERNODAL;
+    common.print = 0;  // failures are reported by exceptions, not printed
+  }
+  ~Impl() {
+    free_factor();
+    if (X) cholmod_l_free_dense(&X, &common);
+    if (Y) cholmod_l_free_dense(&Y, &common);
+    if (E) cholmod_l_free_dense(&E, &common);
+    cholmod_l_finish(&common);
+  }
+  void free_factor() {
+    if (L) cholmod_l_free_factor(&L, &common);
+    L = nullptr;
+  }
+};
+
+CholmodSolver::CholmodSolver() : impl_(std::make_unique<Impl>()) {}
+CholmodSolver::~CholmodSolver() = default;
+
+void CholmodSolver::factorize(const SparseMatrix& A) {
+  const SparseMatrixType& M = A.eigen();
+  if (M.rows() == 0 || M.rows() != M.cols() || !M.isCompressed())
+    throw LinearSolverError("CHOLMOD: the matrix must be square, non-empty and compressed");
+  factorized_ = false;
+  cholmod_common& c = impl_->common;
+
+  const bool new_pattern = A.pattern_id() == 0 || A.pattern_id() != pattern_id_ || M.rows() != n_ ||
+                           M.nonZeros() != static_cast<Eigen::Index>(Ai_.size());
+  if (new_pattern || !impl_->L) {
+    impl_->free_factor();
+    pattern_id_ = 0;
+    n_ = M.rows();
+    Ap_.assign(M.outerIndexPtr(), M.outerIndexPtr() + n_ + 1);
+    Ai_.assign(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros());
+    bool has_lower = false;
+    for (std::int64_t j = 0; j < n_ && !has_lower; ++j)
+      for (std::int64_t k = Ap_[j]; k < Ap_[j + 1]; ++k)
+        if (Ai_[k] > j) {
+          has_lower = true;
+          break;
+        }
+    stype_ = has_lower ? -1 : 1;
+  }
+
+  // A view of A: CHOLMOD reads p, i and x and does not write them.
+  cholmod_sparse S{};
+  S.nrow = S.ncol = static_cast<size_t>(n_);
+  S.nzmax = Ai_.size();
+  S.p = Ap_.data();
+  S.i = Ai_.data();
+  S.x = const_cast<double*>(M.valuePtr());
+  S.stype = stype_;
+  S.itype = CHOLMOD_LONG;
+  S.xtype = CHOLMOD_REAL;
+  S.dtype = CHOLMOD_DOUBLE;
+  S.sorted = 1;
+  S.packed = 1;
+
+  if (!impl_->L) {
+    impl_->L = cholmod_l_analyze(&S, &c);
+    if (!impl_->L) fail("analysis", c.status);
+    pattern_id_ = A.pattern_id();
+    ++stats_.symbolic_count;
+  }
+
+  const int ok = cholmod_l_factorize(&S, impl_->L, &c);
+  if (!ok || c.status < CHOLMOD_OK) fail("factorization", c.status);
+  if (c.status == CHOLMOD_NOT_POSDEF || impl_->L->minor < static_cast<size_t>(n_)) {
+    throw LinearSolverError("CHOLMOD factorization: matrix not positive definite (pivot " +
+                            std::to_string(impl_->L->minor) + " of " + std::to_string(n_) +
+                            " in elimination order is not positive)");
+  }
+  factorized_ = true;
+  ++stats_.numeric_count;
+}
+
+void CholmodSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  if (!factorized_) throw LinearSolverError("CHOLMOD: solve() without a successful factorize()");
+  if (b.size() != n_) throw LinearSolverError("CHOLMOD: right-hand side has the wrong size");
+  cholmod_dense B{};
+  B.nrow = static_cast<size_t>(n_);
+  B.ncol = 1;
+  B.nzmax = B.d = static_cast<size_t>(n_);
+  B.x = const_cast<double*>(b.data());  // read only
+  B.xtype = CHOLMOD_REAL;
+  B.dtype = CHOLMOD_DOUBLE;
+  cholmod_common& c = impl_->common;
+  if (!cholmod_l_solve2(CHOLMOD_A, impl_->L, &B, nullptr, &impl_->X, nullptr, &impl_->Y, &impl_->E,
+                        &c))
+    fail("solve", c.status);
+  // The result lives in X; b is fully read by now, so b and x may be the same vector.
+  x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(impl_->X->x), n_);
+}
+
+}  // namespace fsci::core

@@ -1,0 +1,47 @@
+#pragma once
+// Supernodal sparse Cholesky for symmetric positive definite matrices through CHOLMOD's 64-bit
+// interface (cholmod_l_*). For SPD systems (structure, condensed contact) it needs ~8x fewer
+// flops and ~5x less memory than UMFPACK; with an optimized BLAS (OpenBLAS) it is 2-10x faster
+// than with Debian's reference BLAS.
+//
+// Only one triangle is read: the lower one when the pattern has entries below the diagonal
+// (stype = -1, the upper entries of a fully stored matrix are ignored, its values are assumed
+// symmetric), else the upper one (stype = 1). A's values are passed to CHOLMOD in place.
+//
+// Calling order: factorize(A) [cholmod_l_analyze when A.pattern_id() changed,
+// cholmod_l_factorize always], then any number of solve(b, x). A matrix that is not positive
+// definite throws LinearSolverError naming the failing column; the analysis is kept, so the
+// next factorize() with the same pattern needs no new one.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/la/LinearSolver.hpp"
+
+namespace fsci::core {
+
+class CholmodSolver final : public LinearSolver {
+ public:
+  CholmodSolver();
+  ~CholmodSolver() override;
+  CholmodSolver(const CholmodSolver&) = delete;
+  CholmodSolver& operator=(const CholmodSolver&) = delete;
+
+  void factorize(const SparseMatrix& A) override;
+  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
+  const char* name() const override { return "cholmod"; }
+
+  // Triangle used for the current pattern: -1 lower, 1 upper (0 before the first analysis).
+  int stype() const { return stype_; }
+
+ private:
+  struct Impl;  // CHOLMOD's common, factor and solve workspaces
+  std::unique_ptr<Impl> impl_;
+  std::uint64_t pattern_id_ = 0;
+  std::int64_t n_ = 0;
+  std::vector<std::int64_t> Ap_, Ai_;  // the pattern in SuiteSparse_long
+  int stype_ = 0;
+  bool factorized_ = false;
+};
+
+}  // namespace fsci::core

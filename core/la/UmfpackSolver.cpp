@@ -1,0 +1,133 @@
+#include "core/la/UmfpackSolver.hpp"
+
+#include <umfpack.h>
+
+#include <algorithm>
+#include <string>
+#include <type_traits>
+
+namespace fsci::core {
+
+// The 64-bit index arrays are handed to UMFPACK as they are.
+static_assert(std::is_same_v<SuiteSparse_long, std::int64_t>,
+              "SuiteSparse_long must be std::int64_t on this platform");
+
+namespace {
+
+const char* umfpack_reason(SuiteSparse_long status) {
+  switch (status) {
+    case UMFPACK_WARNING_singular_matrix:
+      return "singular matrix";
+    case UMFPACK_WARNING_determinant_underflow:
+      return "determinant underflow";
+    case UMFPACK_WARNING_determinant_overflow:
+      return "determinant overflow";
+    case UMFPACK_ERROR_out_of_memory:
+      return "out of memory";
+    case UMFPACK_ERROR_invalid_Numeric_object:
+      return "invalid Numeric object";
+    case UMFPACK_ERROR_invalid_Symbolic_object:
+      return "invalid Symbolic object";
+    case UMFPACK_ERROR_argument_missing:
+      return "argument missing";
+    case UMFPACK_ERROR_n_nonpositive:
+      return "matrix dimension not positive";
+    case UMFPACK_ERROR_invalid_matrix:
+      return "invalid matrix (column pointers or row indices)";
+    case UMFPACK_ERROR_different_pattern:
+      return "pattern differs from the symbolic analysis";
+    case UMFPACK_ERROR_invalid_system:
+      return "invalid system";
+    case UMFPACK_ERROR_invalid_permutation:
+      return "invalid permutation";
+    case UMFPACK_ERROR_ordering_failed:
+      return "ordering failed";
+    case UMFPACK_ERROR_internal_error:
+      return "internal error";
+    default:
+      return "unknown status";
+  }
+}
+
+[[noreturn]] void fail(const char* what, SuiteSparse_long status) {
+  throw LinearSolverError(std::string("UMFPACK ") + what + ": " + umfpack_reason(status) +
+                          " (status " + std::to_string(status) + ")");
+}
+
+}  // namespace
+
+UmfpackSolver::UmfpackSolver() : control_(UMFPACK_CONTROL), info_(UMFPACK_INFO) {
+  umfpack_dl_defaults(control_.data());
+  control_[UMFPACK_PRL] = 0;  // failures are reported by exceptions, not printed
+}
+
+UmfpackSolver::~UmfpackSolver() {
+  free_numeric();
+  free_symbolic();
+}
+
+void UmfpackSolver::free_numeric() {
+  if (numeric_) umfpack_dl_free_numeric(&numeric_);
+  numeric_ = nullptr;
+}
+
+void UmfpackSolver::free_symbolic() {
+  if (symbolic_) umfpack_dl_free_symbolic(&symbolic_);
+  symbolic_ = nullptr;
+}
+
+void UmfpackSolver::factorize(const SparseMatrix& A) {
+  const SparseMatrixType& M = A.eigen();
+  if (M.rows() == 0 || M.rows() != M.cols() || !M.isCompressed())
+    throw LinearSolverError("UMFPACK: the matrix must be square, non-empty and compressed");
+  free_numeric();
+
+  // pattern_id 0 means the pattern was not built by set_pattern(): nothing to trust, analyze.
+  const bool new_pattern = A.pattern_id() == 0 || A.pattern_id() != pattern_id_ || M.rows() != n_ ||
+                           M.nonZeros() != static_cast<Eigen::Index>(Ai_.size());
+  if (new_pattern || !symbolic_) {
+    free_symbolic();
+    pattern_id_ = 0;
+    n_ = M.rows();
+    Ap_.assign(M.outerIndexPtr(), M.outerIndexPtr() + n_ + 1);
+    Ai_.assign(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros());
+    Wi_.resize(static_cast<size_t>(n_));
+    W_.resize(static_cast<size_t>(5 * n_));  // 5 n: with iterative refinement
+    // Values are not passed: the analysis then depends on the pattern only, as its reuse assumes.
+    const SuiteSparse_long status = umfpack_dl_symbolic(n_, n_, Ap_.data(), Ai_.data(), nullptr,
+                                                        &symbolic_, control_.data(), info_.data());
+    if (status != UMFPACK_OK) {
+      free_symbolic();
+      fail("symbolic analysis", status);
+    }
+    pattern_id_ = A.pattern_id();
+    ++stats_.symbolic_count;
+  }
+
+  Ax_.assign(M.valuePtr(), M.valuePtr() + M.nonZeros());
+  const SuiteSparse_long status = umfpack_dl_numeric(Ap_.data(), Ai_.data(), Ax_.data(), symbolic_,
+                                                     &numeric_, control_.data(), info_.data());
+  // A singular matrix is only a warning for UMFPACK; for a solver it is a failure.
+  if (status != UMFPACK_OK) {
+    free_numeric();
+    fail("numeric factorization", status);
+  }
+  ++stats_.numeric_count;
+}
+
+void UmfpackSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  if (!numeric_) throw LinearSolverError("UMFPACK: solve() without a successful factorize()");
+  if (b.size() != n_) throw LinearSolverError("UMFPACK: right-hand side has the wrong size");
+  const double* rhs = b.data();
+  if (&b == &x) {  // refinement reads B after X is written
+    rhs_ = b;
+    rhs = rhs_.data();
+  }
+  x.resize(n_);
+  const SuiteSparse_long status =
+      umfpack_dl_wsolve(UMFPACK_A, Ap_.data(), Ai_.data(), Ax_.data(), x.data(), rhs, numeric_,
+                        control_.data(), info_.data(), Wi_.data(), W_.data());
+  if (status != UMFPACK_OK) fail("solve", status);
+}
+
+}  // namespace fsci::core
