@@ -75,6 +75,31 @@ void SparseMatrix::add(std::span<const int> rows, std::span<const int> cols, con
   }
 }
 
+void SparseMatrix::add(std::span<const int> idx, const double* K) {
+  const int n = static_cast<int>(idx.size());
+  std::vector<int>& order = order_;  // reused workspace: no allocation after the first call
+  order.clear();
+  for (int i = 0; i < n; ++i)
+    if (idx[i] >= 0) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return idx[a] < idx[b]; });
+  const int m = static_cast<int>(order.size());
+  if (m == 0) return;
+  const int* outer = A_.outerIndexPtr();
+  const int* inner = A_.innerIndexPtr();
+  double* val = A_.valuePtr();
+  for (int jj = 0; jj < m; ++jj) {
+    const int j = order[jj];
+    const int* b = inner + outer[idx[j]];
+    const int* e = inner + outer[idx[j] + 1];
+    const int* p = std::lower_bound(b, e, idx[order[0]]);
+    for (int ii = 0; ii < m; ++ii) {
+      const int i = order[ii];
+      while (*p < idx[i]) ++p;
+      val[p - inner] += K[static_cast<size_t>(i) * n + j];
+    }
+  }
+}
+
 void SparsityBuilder::add(std::span<const int> rows, std::span<const int> cols) {
   for (int c : cols) {
     if (c < 0) continue;

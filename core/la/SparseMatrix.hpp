@@ -6,6 +6,7 @@
 // `pattern_id()` changes only when the pattern is rebuilt; solvers keep their symbolic
 // factorization while it stays the same.
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -31,7 +32,12 @@ class SparseMatrix {
   // Adds the dense block K (row-major, rows.size() x cols.size()) at rows x cols; entries whose
   // row or column index is negative (constrained DOFs) are skipped.
   void add(std::span<const int> rows, std::span<const int> cols, const double* K);
-  void add(std::span<const int> idx, const double* K) { add(idx, idx, K); }
+  // Square element block (rows == cols == idx): the element's equations are sorted once, so
+  // each column is found by one binary search and its rows by a forward walk. N is the block
+  // size at compile time (fixed-size element kernels); the span version handles any size.
+  template <int N>
+  void add_square(const int* idx, const double* K);
+  void add(std::span<const int> idx, const double* K);
   void add_entry(int r, int c, double v);
   // Position of (r, c) in the value array, -1 if not in the pattern.
   int64_t find(int r, int c) const;
@@ -44,7 +50,38 @@ class SparseMatrix {
   SparseMatrixType A_;
   std::uint64_t pattern_id_ = 0;
   bool symmetric_ = false;
+  std::vector<int> order_;  // workspace of add(span): not thread-safe, one assembler at a time
 };
+
+template <int N>
+void SparseMatrix::add_square(const int* eq, const double* K) {
+  int order[N];
+  int m = 0;
+  for (int i = 0; i < N; ++i)
+    if (eq[i] >= 0) order[m++] = i;
+  // Insertion sort: the lists are short and nearly sorted already (nodes of a cell are close
+  // in the numbering); std::sort on tiny arrays also trips GCC 12's -Warray-bounds.
+  for (int k = 1; k < m; ++k) {
+    const int v = order[k];
+    int l = k;
+    for (; l > 0 && eq[order[l - 1]] > eq[v]; --l) order[l] = order[l - 1];
+    order[l] = v;
+  }
+  const int* outer = A_.outerIndexPtr();
+  const int* inner = A_.innerIndexPtr();
+  double* val = A_.valuePtr();
+  for (int jj = 0; jj < m; ++jj) {
+    const int j = order[jj];
+    const int* p = inner + outer[eq[j]];
+    const int* e = inner + outer[eq[j] + 1];
+    p = std::lower_bound(p, e, eq[order[0]]);
+    for (int ii = 0; ii < m; ++ii) {
+      const int i = order[ii];
+      while (*p < eq[i]) ++p;
+      val[p - inner] += K[i * N + j];
+    }
+  }
+}
 
 // Builds the union pattern of element DOF lists. Usage: add each element's equation list
 // (negative entries ignored), then build(). Memory is proportional to the sum over elements

@@ -1,0 +1,47 @@
+#pragma once
+// A scene is what one config describes: its name and dimension, the time frame, the fields the
+// config names (and only those), and the output cadence. build_scene() parses the whole config
+// first — every field's section, meshes, boundary tags, solver settings — and rejects unknown
+// keys, so bad input stops before anything is assembled; then it builds the fields.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/config/Config.hpp"
+#include "core/field/Field.hpp"
+#include "core/field/FieldContext.hpp"
+#include "core/time/TimeLoop.hpp"
+
+namespace fsci::coupling {
+
+struct OutputParams {
+  int every = 1;              // write fields every N accepted steps (0 = only the last)
+  int checkpoint_every = 10;  // checkpoint every N steps (and always at the end)
+  bool write_fields = true;
+};
+
+struct Scene {
+  std::string name;
+  int dimension = 2;
+  core::TimeLoopParams time;
+  OutputParams output;
+  std::vector<std::unique_ptr<core::Field>> fields;
+  std::string summary;  // one paragraph for `fsci check` and run.log
+};
+
+// Parses and validates everything (throws core::InputError); then, if `build_fields`, builds the
+// fields (`fsci check` stops after validation).
+Scene build_scene(const core::Config& config, bool build_fields = true);
+
+// The registry of field kinds: a parse phase (all InputErrors) and a build phase per kind.
+// Fields register in FieldRegistry.cpp; the scene builder builds only those the config names.
+struct FieldKind {
+  std::string name;  // "structure", "fluid"
+  // Parses the section; returns an opaque handle that build() turns into the field.
+  std::function<std::shared_ptr<void>(const core::ConfigNode&, const core::FieldContext&)> parse;
+  std::function<std::unique_ptr<core::Field>(std::shared_ptr<void>)> build;
+};
+const std::vector<FieldKind>& field_kinds();
+
+}  // namespace fsci::coupling

@@ -1,0 +1,192 @@
+#include "coupling/Simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "core/config/Config.hpp"
+#include "core/io/Checkpoint.hpp"
+#include "core/io/CsvMonitor.hpp"
+#include "core/log/Log.hpp"
+#include "coupling/Scene.hpp"
+
+namespace fsci::coupling {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// One step for every field of an uncoupled scene (exactly one field for now).
+class SceneStepper : public core::TimeStepper {
+ public:
+  SceneStepper(Scene& scene, core::CsvMonitor& monitor, const std::string& out_dir)
+      : scene_(scene), monitor_(monitor), out_dir_(out_dir) {}
+
+  core::StepOutcome try_step(int /*step*/, double t, double dt) override {
+    step_start_ = std::chrono::steady_clock::now();
+    core::StepOutcome out;
+    out.converged = true;
+    for (auto& f : scene_.fields) {
+      f->prepare_step(t + dt, dt);
+      core::InterfaceData in, result;
+      core::SolveReport rep = f->solve_step(in, result);
+      out.iterations = std::max(out.iterations, rep.iterations);
+      if (!rep.converged) {
+        out.converged = false;
+        out.failure = f->name() + ": " + rep.failure;
+        break;
+      }
+    }
+    last_iterations_ = out.iterations;
+    return out;
+  }
+
+  void restore() override {
+    for (auto& f : scene_.fields) f->reject_step();
+  }
+
+  void accept(int step, double t_new, double dt) override {
+    for (auto& f : scene_.fields) f->commit_step();
+    std::map<std::string, double> row;
+    row["iterations"] = last_iterations_;
+    for (auto& f : scene_.fields) f->monitor(row);
+    row["wall_time"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start_).count();
+    monitor_.write_row(step, t_new, row);
+    const auto& o = scene_.output;
+    const bool last = std::abs(t_new - scene_.time.end) <= 1e-12 * std::max(1.0, std::abs(t_new));
+    if (o.write_fields && ((o.every > 0 && step % o.every == 0) || last)) {
+      for (auto& f : scene_.fields) f->write_output(t_new);
+      written_step_ = step;
+    }
+    if ((o.checkpoint_every > 0 && step % o.checkpoint_every == 0) || last)
+      write_checkpoint(step, t_new, dt);
+    last_step_ = step;
+    last_time_ = t_new;
+    last_dt_ = dt;
+  }
+
+  void write_checkpoint(int step, double t, double dt) {
+    core::Checkpoint cp;
+    cp.step = step;
+    cp.time = t;
+    cp.dt = dt;
+    for (auto& f : scene_.fields) f->save(cp);
+    cp.write((fs::path(out_dir_) / "checkpoint.h5").string());
+    checkpoint_step_ = step;
+  }
+
+  // After a failure: the fields are back at the last accepted state; make sure it is on disk.
+  void write_last_good_state() {
+    if (last_step_ < 0) return;
+    if (scene_.output.write_fields && written_step_ != last_step_)
+      for (auto& f : scene_.fields) f->write_output(last_time_);
+    if (checkpoint_step_ != last_step_) write_checkpoint(last_step_, last_time_, last_dt_);
+  }
+
+ private:
+  Scene& scene_;
+  core::CsvMonitor& monitor_;
+  std::string out_dir_;
+  std::chrono::steady_clock::time_point step_start_;
+  int last_iterations_ = 0, last_step_ = -1, written_step_ = -1, checkpoint_step_ = -1;
+  double last_time_ = 0, last_dt_ = 0;
+};
+
+}  // namespace
+
+int run_simulation(const RunOptions& opt) {
+  core::configure_logging(opt.quiet     ? core::ConsoleLevel::quiet
+                          : opt.verbose ? core::ConsoleLevel::verbose
+                                        : core::ConsoleLevel::normal);
+  auto log = core::logger("fsci");
+  Scene scene;
+  core::Config config;
+  try {
+    config = core::Config::load(opt.config, opt.overrides);
+    scene = build_scene(config, !opt.check_only);
+  } catch (const core::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  }
+  if (opt.check_only) {
+    std::cout << opt.config << ": ok — " << scene.summary << "\n";
+    return 0;
+  }
+
+  const fs::path out = opt.output_dir.empty() ? fs::path("out") / scene.name : fs::path(opt.output_dir);
+  const fs::path cp_path = out / "checkpoint.h5";
+  core::Checkpoint cp;
+  if (opt.restart) {
+    if (!fs::exists(cp_path)) {
+      std::cerr << "error: --restart: no checkpoint at " << cp_path.string()
+                << " (run the scene without --restart first, or pass --output DIR)\n";
+      return 1;
+    }
+    try {
+      cp = core::Checkpoint::read(cp_path.string());
+    } catch (const std::exception& e) {
+      std::cerr << "error: --restart: cannot read " << cp_path.string() << ": " << e.what() << "\n";
+      return 1;
+    }
+  }
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) {
+    std::cerr << "error: cannot create output folder " << out.string() << ": " << ec.message() << "\n";
+    return 1;
+  }
+  core::log_to_file((out / "run.log").string(), opt.restart);
+  log->info("{}", scene.summary);
+  log->info("output folder: {}", out.string());
+
+  try {
+    config.write_resolved((out / "config.yaml").string());
+    std::vector<std::string> columns = {"iterations"};
+    for (auto& f : scene.fields)
+      for (auto& c : f->monitor_columns()) columns.push_back(c);
+    columns.push_back("wall_time");
+
+    int steps_done = 0;
+    double t0 = scene.time.start;
+    core::TimeLoopParams tp = scene.time;
+    if (opt.restart) {
+      for (auto& f : scene.fields) f->load(cp);
+      steps_done = cp.step;
+      t0 = cp.time;
+      log->info("restarting from step {} at t = {} ({})", cp.step, cp.time, cp_path.string());
+    }
+    for (auto& f : scene.fields) f->open_output(out.string(), opt.restart, t0);
+    core::CsvMonitor monitor((out / "monitor.csv").string(), columns,
+                             opt.restart ? steps_done : -1);
+    SceneStepper stepper(scene, monitor, out.string());
+    if (!opt.restart && scene.output.write_fields)
+      for (auto& f : scene.fields) f->write_output(t0);  // the initial state
+
+    auto result = core::run_time_loop(tp, stepper, steps_done, t0, "fsci.time");
+    if (!result.completed) {
+      stepper.write_last_good_state();
+      log->error("run failed: {}", result.failure);
+      log->error("last good state: step {} at t = {} (written to {})", result.last_step,
+                 result.last_time, out.string());
+      core::flush_logs();
+      return 2;
+    }
+    log->info("done: {} steps, t = {}", result.last_step, result.last_time);
+  } catch (const core::InputError& e) {
+    log->error("{}", e.what());
+    core::flush_logs();
+    return 1;
+  } catch (const std::exception& e) {
+    log->error("run failed: {}", e.what());
+    core::flush_logs();
+    return 2;
+  }
+  core::flush_logs();
+  return 0;
+}
+
+}  // namespace fsci::coupling

@@ -1,0 +1,183 @@
+#pragma once
+// The structure field: finite-deformation elastodynamics of one or more bodies (total
+// Lagrangian, DOFs of all bodies numbered together), statics as load stepping, dynamics with
+// generalized-alpha (GeneralizedAlpha.hpp), Dirichlet values with time functions, dead and
+// follower loads, body force, the FSI coupling load on an interface face set, and registered
+// contributions (contact) inside the same Newton loop.
+//
+// Calling order per time (or load) step, as core::Field prescribes:
+//   prepare_step(t_new, dt)              boundary values and dead loads at t_new, predictor
+//   solve_step(input, output)            input.forces on the interface nodes (may be empty);
+//                                        Newton; output = interface positions and velocities
+//   commit_step() | reject_step()
+//   monitor(row), write_output(t)
+// Monolithic coupling instead calls, inside its own Newton loop, set_interface_forces(),
+// evaluate(r, &A_dd) and apply_increment(dx); the residual's derivative with respect to the
+// interface forces is -interface_force_weight() on the interface DOFs.
+//
+// Residual over the free equations (all vectors over all DOFs, restricted at the end):
+//   statics:   R = f(d) - f_ext(t) - f_Gamma
+//   dynamics:  R = M a_{n+1-alpha_m} + (1-alpha_f) f(d_{n+1}) + alpha_f f(d_n)
+//                  - (1-alpha_f)(f_ext + f_Gamma)_{n+1} - alpha_f (f_ext + f_Gamma)_n
+// where f(d) = f_int(d) - f_follower(d) + sum of contributions.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/fem/DofMap.hpp"
+#include "core/fem/ShapeFunctions.hpp"
+#include "core/field/Field.hpp"
+#include "core/la/LinearSolver.hpp"
+#include "core/la/SparseMatrix.hpp"
+#include "core/mesh/Mesh.hpp"
+#include "core/mesh/PointLocator.hpp"
+#include "core/nonlinear/NewtonSolver.hpp"
+#include "structure/GeneralizedAlpha.hpp"
+#include "structure/StructureConfig.hpp"
+#include "structure/StructureContribution.hpp"
+
+namespace fsci::core {
+class XdmfWriter;
+}
+
+namespace fsci::structure {
+
+class StructureField final : public core::Field {
+ public:
+  explicit StructureField(StructureConfig cfg);
+  ~StructureField() override;
+  StructureField(const StructureField&) = delete;
+  StructureField& operator=(const StructureField&) = delete;
+
+  // ---- core::Field ----
+  std::string name() const override { return "structure"; }
+  void prepare_step(double t_new, double dt) override;
+  core::SolveReport solve_step(const core::InterfaceData& input,
+                               core::InterfaceData& output) override;
+  void commit_step() override;
+  void reject_step() override;
+  std::vector<std::string> monitor_columns() const override;
+  void monitor(std::map<std::string, double>& row) const override;
+  void open_output(const std::string& dir, bool resume, double resume_time) override;
+  void write_output(double t) override;
+  void save(core::Checkpoint& cp) const override;
+  void load(const core::Checkpoint& cp) override;
+
+  // Solves the prepared step with the current interface forces (stand-alone runs).
+  core::SolveReport solve();
+
+  // ---- geometry and numbering ----
+  int dim() const { return dim_; }
+  bool dynamic() const { return cfg_.dynamic; }
+  // All bodies in one mesh: blocks, face sets and node sets named "<body>/<name>".
+  const core::Mesh& mesh() const { return mesh_; }
+  const core::DofMap& dof_map() const { return dofs_; }
+  int num_bodies() const { return static_cast<int>(cfg_.bodies.size()); }
+  int node_offset(int body) const { return node_offset_[body]; }
+  // Nodes (combined numbering) of a body's face set or node set.
+  std::vector<int> boundary_nodes(const BoundaryRef& b) const;
+  int dof(int node, int component) const { return dofs_.dof(0, node, component); }
+  const StructureConfig& config() const { return cfg_; }
+
+  // ---- state (vectors over all DOFs) ----
+  double time() const { return t_; }
+  const Eigen::VectorXd& displacement() const { return d_; }
+  const Eigen::VectorXd& velocity() const { return v_; }
+  const Eigen::VectorXd& acceleration() const { return a_; }
+  // Per node, dim components (zeros for nodes without DOFs).
+  Eigen::MatrixXd nodal(const Eigen::VectorXd& dof_vector) const;
+  // Replaces the committed state (e.g. a mode shape); dynamics recomputes a consistent
+  // acceleration a = M^-1 (f_ext - f(d)).
+  void set_state(const Eigen::VectorXd& d, const Eigen::VectorXd& v);
+
+  // ---- coupling ----
+  const std::vector<int>& interface_nodes() const { return interface_nodes_; }
+  // Consistent nodal forces, one column per interface node (rows x, y, z).
+  void set_interface_forces(const Eigen::Matrix3Xd& forces);
+  void interface_state(core::InterfaceData& out) const;
+  double interface_force_weight() const { return cfg_.dynamic ? 1.0 - alpha_.alpha_f : 1.0; }
+
+  // ---- monolithic access: residual and tangent A_dd at the current state ----
+  int num_equations() const { return dofs_.num_equations(); }
+  core::SparseMatrix& tangent() { return K_; }  // the field's pattern, for reuse
+  void evaluate(Eigen::VectorXd& r, core::SparseMatrix* A_dd);
+  void apply_increment(const Eigen::VectorXd& dx, double scale = 1.0);
+  bool symmetric_tangent() const;
+
+  void add_contribution(std::shared_ptr<StructureContribution> c);
+
+  // ---- diagnostics ----
+  double kinetic_energy() const;  // 1/2 v^T M v
+  double strain_energy() const;   // int Psi dV at the current displacement
+  const core::NewtonResult& last_newton() const { return newton_result_; }
+  // Residual at the constrained DOFs after the last evaluation: the support reactions.
+  const Eigen::VectorXd& full_residual() const { return R_; }
+  const core::SparseMatrix& mass_matrix() const { return M_all_; }  // over all DOFs
+  const GeneralizedAlpha& integrator() const { return alpha_; }
+  const core::LinearSolver& linear_solver() const { return newton_->linear_solver(); }
+  // Cauchy stress per cell (9 values, row-major 3 x 3, volume average) and von Mises.
+  void cell_stress(std::vector<double>& sigma, std::vector<double>& von_mises) const;
+  // The value a monitor would report (tests use it directly).
+  double monitor_value(const MonitorConfig& m) const;
+
+ private:
+  struct Block;
+  struct SurfaceLoad;
+  struct DirichletDof {
+    int dof;
+    const ScalarFunction* value;
+    Eigen::Vector3d X;
+  };
+  class NewtonAdapter;
+
+  StructureConfig cfg_;
+  int dim_ = 2;
+  core::Mesh mesh_;
+  std::vector<int> node_offset_;
+  core::DofMap dofs_;
+  std::vector<Block> blocks_;
+  std::vector<SurfaceLoad> follower_, dead_;
+  std::vector<DirichletDof> dirichlet_;
+  std::vector<int> interface_nodes_;
+  std::vector<std::shared_ptr<StructureContribution>> contributions_;
+  bool dead_loads_time_dependent_ = false;
+  GeneralizedAlpha alpha_;
+
+  core::SparseMatrix K_, M_eq_, M_all_;
+  std::unique_ptr<core::NewtonSolver> newton_;
+  std::unique_ptr<NewtonAdapter> adapter_;
+  core::NewtonResult newton_result_;
+
+  double t_ = 0.0, t_new_ = 0.0, dt_ = 1.0;
+  bool step_prepared_ = false;
+  Eigen::VectorXd d_, v_, a_, dn_, vn_, an_;
+  Eigen::VectorXd fstate_, fstate_n_, fext_, fext_n_, fcoup_, fcoup_n_, R_, work_;
+  mutable std::optional<core::PointLocator> locator_;
+  std::unique_ptr<core::XdmfWriter> writer_;
+  // Set by the assembly when an element inverts (det F <= 0) during an evaluation.
+  std::string inverted_message_;
+  // Tangent predictor: increments of the prescribed DOFs and the product K_fc dd_c.
+  const Eigen::VectorXd* predictor_dd_ = nullptr;
+  Eigen::VectorXd* predictor_y_ = nullptr;
+  Eigen::VectorXd pred_dd_, pred_y_, pred_r_, pred_x_, d_start_;
+
+  // setup (StructureField.cpp)
+  void build_mesh_and_dofs();
+  void build_blocks();
+  void build_loads();
+  void build_pattern();
+  void initialize_state();
+  void apply_dirichlet(double t);
+  void tangent_predictor();
+  // assembly (StructureAssembly.cpp)
+  void assemble_state_forces(Eigen::VectorXd& f, core::SparseMatrix* K, double k_scale);
+  void assemble_dead_loads(double t, Eigen::VectorXd& f) const;
+  void assemble_mass();
+  double assemble_strain_energy() const;
+  void consistent_acceleration();
+  StructureState state() const;
+};
+
+}  // namespace fsci::structure

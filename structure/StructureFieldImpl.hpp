@@ -1,0 +1,56 @@
+#pragma once
+// Private parts of StructureField shared by its .cpp files (StructureField.cpp: setup and
+// stepping; StructureAssembly.cpp: element loops; StructureOutput.cpp: monitors, output,
+// checkpoints). Not for use outside the field.
+#include <vector>
+
+#include "core/fem/ShapeFunctions.hpp"
+#include "structure/StructureField.hpp"
+
+namespace fsci::structure {
+
+// One volume block of one body: its law, technology and the tabulations computed once.
+struct StructureField::Block {
+  int body = 0;
+  int mesh_block = 0;  // index into mesh_.blocks
+  core::CellType type = core::CellType::quad4;
+  Material material;
+  Technology tech = Technology::standard;
+  double density = 0.0;
+  core::Tabulation tab;       // stiffness rule
+  core::Tabulation mass_tab;  // mass rule
+  core::Tabulation centroid;  // F-bar: the reference centroid
+  std::vector<double> X;      // reference coordinates, nodes_per_cell * dim per cell
+};
+
+// Faces of one Neumann condition, in the combined node numbering.
+struct StructureField::SurfaceLoad {
+  const NeumannConfig* cfg = nullptr;
+  core::CellBlock faces;
+  core::Tabulation tab;
+  std::vector<double> X;  // reference coordinates per face
+};
+
+// The field seen as a Newton system.
+class StructureField::NewtonAdapter final : public core::NewtonSystem {
+ public:
+  explicit NewtonAdapter(StructureField& f) : f_(f) {}
+  void evaluate(Eigen::VectorXd& r, core::SparseMatrix* J) override { f_.evaluate(r, J); }
+  void apply_increment(const Eigen::VectorXd& dx, double scale) override {
+    f_.apply_increment(dx, scale);
+  }
+  void begin_solve() override;
+  bool after_iteration(int iteration) override;
+
+ private:
+  StructureField& f_;
+};
+
+// Reference coordinates of a cell's nodes, dim per node.
+inline void gather_coordinates(const core::Mesh& mesh, std::span<const int> nodes, int dim,
+                               double* X) {
+  for (size_t a = 0; a < nodes.size(); ++a)
+    for (int i = 0; i < dim; ++i) X[a * dim + i] = mesh.node(nodes[a])[i];
+}
+
+}  // namespace fsci::structure

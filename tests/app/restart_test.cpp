@@ -1,0 +1,113 @@
+// Restart: a run killed (SIGKILL) midway and restarted from its last checkpoint ends in the same
+// state as a run never stopped — bitwise, for every state vector and every monitor value.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <thread>
+
+#include "core/io/Checkpoint.hpp"
+#include "core/io/CsvMonitor.hpp"
+#include "support/RunApp.hpp"
+
+namespace fs = std::filesystem;
+using fsci::test::run_app;
+using fsci::test::scratch_dir;
+
+namespace {
+
+const std::string kScene = std::string(FSCI_SOURCE_DIR) + "/configs/cantilever-dynamics.yaml";
+// 2500 small steps: long enough to be killed midway, short enough for the default suite.
+const std::vector<std::string> kSet = {"time.dt=0.005", "output.every=100",
+                                       "output.checkpoint_every=20"};
+
+std::string set_args() {
+  std::string s;
+  for (const auto& a : kSet) s += " --set " + a;
+  return s;
+}
+
+int count_lines(const fs::path& p) {
+  std::ifstream f(p);
+  int n = 0;
+  std::string line;
+  while (std::getline(f, line)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST(Restart, KilledRunRestartsToTheSameFinalState) {
+  const fs::path dir = scratch_dir("restart_kill");
+  auto ref = run_app("run '" + kScene + "' -q -o ref" + set_args(), dir);
+  ASSERT_EQ(ref.exit_code, 0) << ref.err;
+
+  // Start the same run and kill it once a few checkpoints have been written.
+  std::vector<std::string> args = {FSCI_APP, "run", kScene, "-q", "-o", (dir / "killed").string()};
+  for (const auto& a : kSet) {
+    args.push_back("--set");
+    args.push_back(a);
+  }
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execv(FSCI_APP, argv.data());
+    _exit(127);
+  }
+  const fs::path monitor = dir / "killed" / "monitor.csv";
+  const auto start = std::chrono::steady_clock::now();
+  while (count_lines(monitor) < 400 &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+  const int rows_at_kill = count_lines(monitor) - 1;
+  const auto cp_at_kill = fsci::core::Checkpoint::read((dir / "killed" / "checkpoint.h5").string());
+  EXPECT_GT(cp_at_kill.step, 0);
+  EXPECT_LT(cp_at_kill.step, 2500);
+
+  auto rst = run_app("run '" + kScene + "' -q -o killed --restart" + set_args(), dir);
+  ASSERT_EQ(rst.exit_code, 0) << rst.err;
+  EXPECT_NE(fsci::test::read_text(dir / "killed" / "run.log").find("restarting from step"),
+            std::string::npos);
+
+  const auto a = fsci::core::Checkpoint::read((dir / "ref" / "checkpoint.h5").string());
+  const auto b = fsci::core::Checkpoint::read((dir / "killed" / "checkpoint.h5").string());
+  EXPECT_EQ(a.step, 2500);
+  EXPECT_EQ(a.step, b.step);
+  EXPECT_EQ(a.time, b.time);
+  ASSERT_EQ(a.vectors.size(), b.vectors.size());
+  ASSERT_FALSE(a.vectors.empty());
+  for (const auto& [name, va] : a.vectors) {
+    const auto& vb = b.vector(name);
+    ASSERT_EQ(va.size(), vb.size()) << name;
+    EXPECT_EQ(std::memcmp(va.data(), vb.data(), sizeof(double) * va.size()), 0)
+        << name << " differs after restart (max diff " << (va - vb).cwiseAbs().maxCoeff() << ")";
+  }
+
+  // The monitor has every step exactly once, with the same values (wall time aside).
+  const auto ma = fsci::core::read_csv((dir / "ref" / "monitor.csv").string());
+  const auto mb = fsci::core::read_csv((dir / "killed" / "monitor.csv").string());
+  ASSERT_EQ(ma.rows.size(), 2500u);
+  ASSERT_EQ(mb.rows.size(), ma.rows.size()) << "killed after " << rows_at_kill << " rows";
+  for (const char* col : {"step", "time", "uy_tip", "vy_tip", "kinetic_energy"}) {
+    const auto ca = ma.values(col), cb = mb.values(col);
+    ASSERT_EQ(ca.size(), cb.size()) << col;
+    for (size_t i = 0; i < ca.size(); ++i) ASSERT_EQ(ca[i], cb[i]) << col << " row " << i;
+  }
+}
+
+TEST(Restart, WithoutCheckpointIsBadInput) {
+  const fs::path dir = scratch_dir("restart_none");
+  auto r = run_app("run '" + kScene + "' -q -o nothing --restart", dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("no checkpoint"), std::string::npos) << r.err;
+}

@@ -1,0 +1,200 @@
+// The field's coupling side:
+//  - the tangent A_dd the monolithic mode uses equals finite differences of the residual
+//    (dynamic, Neo-Hooke, F-bar, follower pressure: every term of the effective tangent);
+//  - consistent nodal forces given through solve_step on the interface reproduce the same
+//    dead traction given as a Neumann condition; the output is positions and velocities;
+//  - a registered contribution that ties two bodies with springs extends the pattern, enters
+//    residual and tangent in the same Newton loop, and gives the exact series-spring answer;
+//  - after_iteration() returning "changed" forbids convergence for that iteration.
+#include <gtest/gtest.h>
+
+#include "../support/TestSupport.hpp"
+#include "core/fem/Quadrature.hpp"
+#include "structure/elements/LoadKernels.hpp"
+
+namespace fsci::structure {
+namespace {
+
+using core::CellType;
+
+TEST(StructureCoupling, TangentIsDerivativeOfResidual) {
+  StructureConfig c = test::base_config(2);
+  c.dynamic = true;
+  c.integrator.rho_inf = 0.7;
+  c.bodies.push_back(test::make_body(core::make_rectangle(0, 0, 2, 1, 3, 2, CellType::quad4),
+                                     MaterialModel::neo_hooke, 5.0, 0.45, 1.5, Technology::fbar));
+  c.dirichlet.push_back(test::clamp("xmin", {0, 1}));
+  NeumannConfig p;
+  p.boundary = {0, "ymax", true};
+  p.type = NeumannType::follower_pressure;
+  p.pressure = ScalarFunction(core::Expression("0.3 + 0.1*x"));
+  c.neumann.push_back(p);
+  StructureField f(std::move(c));
+  f.prepare_step(0.1, 0.1);
+  // A deformed state inside the step.
+  Eigen::VectorXd dx = Eigen::VectorXd::LinSpaced(f.num_equations(), -0.05, 0.08);
+  f.apply_increment(dx, 1.0);
+  Eigen::VectorXd r, rp, rm;
+  f.evaluate(r, &f.tangent());
+  const Eigen::MatrixXd A(f.tangent().eigen());
+  const double h = 1e-6;
+  double err = 0;
+  for (int j = 0; j < f.num_equations(); ++j) {
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(f.num_equations());
+    e[j] = h;
+    f.apply_increment(e, 1.0);
+    f.evaluate(rp, nullptr);
+    f.apply_increment(e, -2.0);
+    f.evaluate(rm, nullptr);
+    f.apply_increment(e, 1.0);
+    err = std::max(err, ((rp - rm) / (2 * h) - A.col(j)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(err, 1e-6 * A.cwiseAbs().maxCoeff());
+  EXPECT_GT((A - A.transpose()).cwiseAbs().maxCoeff(), 1e-3) << "F-bar/follower: unsymmetric";
+  EXPECT_NEAR(f.interface_force_weight(), 1.0 - 0.7 / 1.7, 1e-15);
+}
+
+TEST(StructureCoupling, InterfaceForcesActLikeTheirTraction) {
+  auto config = [](bool with_traction) {
+    StructureConfig c = test::base_config(2);
+    c.bodies.push_back(test::make_body(core::make_rectangle(0, 0, 4, 1, 8, 2, CellType::quad9),
+                                       MaterialModel::stvk, 50.0, 0.3));
+    c.dirichlet.push_back(test::clamp("xmin", {0, 1}));
+    c.interface = BoundaryRef{0, "xmax", true};
+    if (with_traction) {
+      NeumannConfig n;
+      n.boundary = {0, "xmax", true};
+      n.traction = VectorFunction::constant(Eigen::Vector3d(0.5, -1.0, 0));
+      c.neumann.push_back(n);
+    }
+    return c;
+  };
+  StructureField a(config(true)), b(config(false));
+  // Consistent nodal forces of the same traction on b's interface nodes, as a coupling
+  // (Neumann operator) would compute them.
+  const auto& nodes = b.interface_nodes();
+  Eigen::Matrix3Xd forces = Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(nodes.size()));
+  const core::CellBlock& faces = *b.mesh().find_face_set("body/xmax");
+  const auto tab = core::tabulate(CellType::line3, core::quadrature(CellType::line3, 4));
+  for (int e = 0; e < faces.num_cells(); ++e) {
+    double X[6], fe[6] = {};
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i < 2; ++i) X[k * 2 + i] = b.mesh().node(faces.cell(e)[k])[i];
+    SurfaceLoadKernel<CellType::line3>::dead_traction(
+        tab, X, [](const double*, double* t) { t[0] = 0.5, t[1] = -1.0; }, 1.0, fe);
+    for (int k = 0; k < 3; ++k) {
+      const auto col = std::find(nodes.begin(), nodes.end(), faces.cell(e)[k]) - nodes.begin();
+      forces(0, col) += fe[2 * k];
+      forces(1, col) += fe[2 * k + 1];
+    }
+  }
+  a.prepare_step(1.0, 1.0);
+  ASSERT_TRUE(a.solve().converged);
+  core::InterfaceData in, out;
+  in.forces = forces;
+  b.prepare_step(1.0, 1.0);
+  ASSERT_TRUE(b.solve_step(in, out).converged);
+  EXPECT_LT((a.displacement() - b.displacement()).cwiseAbs().maxCoeff(),
+            1e-12 * a.displacement().cwiseAbs().maxCoeff());
+  ASSERT_EQ(out.positions.cols(), static_cast<Eigen::Index>(nodes.size()));
+  for (size_t k = 0; k < nodes.size(); ++k)
+    for (int i = 0; i < 2; ++i)
+      EXPECT_NEAR(out.positions(i, static_cast<Eigen::Index>(k)),
+                  b.mesh().node(nodes[k])[i] + b.displacement()[b.dof(nodes[k], i)], 1e-15);
+  EXPECT_EQ(out.velocities.cwiseAbs().maxCoeff(), 0.0);  // statics
+  EXPECT_GT(out.positions.row(1).cwiseAbs().maxCoeff(), 0.0);
+}
+
+// Springs between the right edge of body "a" and the left edge of body "b" (x components),
+// stiffness k times each node's edge weight, so a uniform stress passes through uniformly.
+class TieSprings final : public StructureContribution {
+ public:
+  TieSprings(std::vector<std::array<int, 2>> pairs, std::vector<double> k) : pairs_(pairs), k_(k) {}
+  void extend_pattern(core::SparsityBuilder& b, const core::DofMap& dofs) override {
+    for (const auto& p : pairs_) {
+      const int e[2] = {dofs.equation(dofs.dof(0, p[0], 0)), dofs.equation(dofs.dof(0, p[1], 0))};
+      b.add(std::span<const int>(e, 2));
+    }
+    ++pattern_calls;
+    want_rebuild = false;
+  }
+  void evaluate(const StructureState& s, Eigen::VectorXd& f, core::SparseMatrix* K,
+                double k_scale) override {
+    for (size_t i = 0; i < pairs_.size(); ++i) {
+      const int da = s.dofs.dof(0, pairs_[i][0], 0), db = s.dofs.dof(0, pairs_[i][1], 0);
+      const double force = k_[i] * (s.displacement[db] - s.displacement[da]);
+      f[da] -= force;
+      f[db] += force;
+      if (!K) continue;
+      const int ea = s.dofs.equation(da), eb = s.dofs.equation(db);
+      const double kk = k_scale * k_[i];
+      K->add_entry(ea, ea, kk);
+      K->add_entry(eb, eb, kk);
+      K->add_entry(ea, eb, -kk);
+      K->add_entry(eb, ea, -kk);
+    }
+  }
+  bool after_iteration(const StructureState&) override { return ++after_calls == 1; }
+  bool needs_new_pattern() const override { return want_rebuild; }
+  int pattern_calls = 0, after_calls = 0;
+  bool want_rebuild = false;
+
+ private:
+  std::vector<std::array<int, 2>> pairs_;
+  std::vector<double> k_;
+};
+
+TEST(StructureCoupling, ContributionTiesTwoBodies) {
+  const double E = 200.0, L = 1.0, H = 1.0, sigma = 3.0, k = 40.0;
+  const int ny = 4;
+  StructureConfig c = test::base_config(2);
+  for (int i = 0; i < 2; ++i) {
+    core::Mesh m = core::make_rectangle(1.5 * i, 0, 1.5 * i + L, H, 3, ny, CellType::quad4);
+    c.bodies.push_back(test::make_body(std::move(m), MaterialModel::linear, E, 0.0, 0.0,
+                                       Technology::standard, i == 0 ? "a" : "b"));
+    c.dirichlet.push_back(test::clamp("ymin", {1}, i));
+  }
+  c.dirichlet.push_back(test::clamp("xmin", {0}, 0));
+  NeumannConfig n;
+  n.boundary = {1, "xmax", true};
+  n.traction = VectorFunction::constant(Eigen::Vector3d(sigma, 0, 0));
+  c.neumann.push_back(n);
+  StructureField f(std::move(c));
+  // Pair the nodes at equal y; weights h/2 at the ends, h inside.
+  std::vector<std::array<int, 2>> pairs;
+  std::vector<double> ks;
+  for (int na : f.boundary_nodes({0, "xmax", true}))
+    for (int nb : f.boundary_nodes({1, "xmin", true}))
+      if (std::abs(f.mesh().node(na)[1] - f.mesh().node(nb)[1]) < 1e-12) {
+        pairs.push_back({na, nb});
+        const double y = f.mesh().node(na)[1];
+        ks.push_back(k * H / ny * ((y < 1e-12 || y > H - 1e-12) ? 0.5 : 1.0));
+      }
+  ASSERT_EQ(pairs.size(), static_cast<size_t>(ny + 1));
+  const auto nnz_before = f.tangent().nonzeros();
+  auto springs = std::make_shared<TieSprings>(pairs, ks);
+  f.add_contribution(springs);
+  EXPECT_EQ(f.tangent().nonzeros(), nnz_before + 2 * static_cast<int64_t>(pairs.size()));
+  EXPECT_EQ(springs->pattern_calls, 1);
+  // Ask for a new pattern (as contact does when pairs change): rebuilt at the next evaluation.
+  springs->want_rebuild = true;
+  const auto id_before = f.tangent().pattern_id();
+  f.prepare_step(1.0, 1.0);
+  const auto rep = f.solve();
+  ASSERT_TRUE(rep.converged) << rep.failure;
+  // Linear problem: converged after 1 iteration, but the first after_iteration reported a
+  // change, so Newton had to iterate once more.
+  EXPECT_EQ(rep.iterations, 2);
+  EXPECT_EQ(springs->after_calls, 2);
+  EXPECT_EQ(springs->pattern_calls, 2);
+  EXPECT_NE(f.tangent().pattern_id(), id_before);
+  // Series: bar a (sigma L / E), springs (sigma / k), bar b (sigma L / E).
+  const double expected = 2 * sigma * L / E + sigma / k;
+  for (int nb : f.boundary_nodes({1, "xmax", true}))
+    EXPECT_NEAR(f.displacement()[f.dof(nb, 0)], expected, 1e-12 * expected);
+  EXPECT_EQ(f.num_bodies(), 2);
+  EXPECT_EQ(f.node_offset(1), 4 * (ny + 1));
+}
+
+}  // namespace
+}  // namespace fsci::structure
