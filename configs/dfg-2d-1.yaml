@@ -14,8 +14,14 @@
 # Expected (reference values, John & Matthies 2001 high-accuracy computations, as used by
 # DuMux and FEATool): c_d = 5.57953523384, c_l = 0.010618948146,
 # delta p = p_front - p_back = 0.11752016697. Taylor-Hood Q2/Q1 on the curved mesh gives
-# (tests/fluid/verification/test_dfg.cpp) c_d relative errors 1.5e-5 on level 0 (11,747 DOFs)
-# and 4.5e-6 on level 1 (46,048 DOFs), c_l 2.1e-3 and 1.2e-4, delta p 3.4e-3 and 8.4e-4.
+# (tests/fluid/verification/test_dfg.cpp, test_dfg_long.cpp) c_d relative errors 1.5e-5 on
+# level 0 (11,747 DOFs), 4.5e-6 on level 1 (46,048 DOFs) and 3.7e-7 on level 2 (182,312 DOFs);
+# c_l 2.1e-3, 1.2e-4, 7.7e-6; delta p 3.4e-3, 8.4e-4, 2.1e-4.
+# Coarser curved meshes are much cheaper and still accurate: with
+#   --set fields.fluid.mesh.cells_per_quarter=8 --set fields.fluid.mesh.radial_cells=4
+#   --set fields.fluid.mesh.outflow_coarsening=20
+# (4,533 DOFs) c_d is within 3.6e-5; 6 and 4 cells (2,861 DOFs) give 5.1e-4. The speed-vs-
+# accuracy tables are in bench/results/fluid-dfg.md and fluid-dfg-vs-peer.md.
 scene: dfg-2d-1
 dimension: 2
 time: {end: 1.0, steps: 1}          # one stationary solve
@@ -25,7 +31,9 @@ fields:
     density: 1.0
     viscosity: 1.0e-3               # kinematic nu; mu = rho nu
     constants: {U_m: 0.3, H: 0.41}  # usable in every expression below
-    element: {technology: taylor-hood, viscous_form: laplacian}
+    # static_condensation: the cell-centre velocities are eliminated cell by cell (exact; the
+    # LU then has a quarter fewer velocity unknowns, ~15 % less solve time).
+    element: {technology: taylor-hood, viscous_form: laplacian, static_condensation: true}
     time_integration: {scheme: stationary}
     nonlinear: {linearization: newton, stokes_initial_guess: true}
     dirichlet:

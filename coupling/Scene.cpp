@@ -43,7 +43,8 @@ Scene build_scene(const core::Config& config, bool build_fields) {
 
   if (auto out = root.optional_child("output")) {
     scene.output.every = out->get_int("every", 1, core::Range::closed(0, 1e9));
-    scene.output.checkpoint_every = out->get_int("checkpoint_every", 10, core::Range::closed(0, 1e9));
+    scene.output.checkpoint_every =
+        out->get_int("checkpoint_every", 10, core::Range::closed(0, 1e9));
     scene.output.write_fields = out->get_bool("fields", true);
   }
 

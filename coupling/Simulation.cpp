@@ -117,7 +117,8 @@ int run_simulation(const RunOptions& opt) {
     return 0;
   }
 
-  const fs::path out = opt.output_dir.empty() ? fs::path("out") / scene.name : fs::path(opt.output_dir);
+  const fs::path out =
+      opt.output_dir.empty() ? fs::path("out") / scene.name : fs::path(opt.output_dir);
   const fs::path cp_path = out / "checkpoint.h5";
   core::Checkpoint cp;
   if (opt.restart) {
@@ -136,7 +137,8 @@ int run_simulation(const RunOptions& opt) {
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) {
-    std::cerr << "error: cannot create output folder " << out.string() << ": " << ec.message() << "\n";
+    std::cerr << "error: cannot create output folder " << out.string() << ": " << ec.message()
+              << "\n";
     return 1;
   }
   core::log_to_file((out / "run.log").string(), opt.restart);

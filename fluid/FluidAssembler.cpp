@@ -5,6 +5,7 @@
 #include "core/fem/Assembler.hpp"
 #include "core/fem/Quadrature.hpp"
 #include "fluid/NavierStokesElement.hpp"
+#include "fluid/StaticCondensation.hpp"
 
 namespace fsci::fluid {
 
@@ -158,7 +159,7 @@ void FluidAssembler::loop(int block, const KernelParams& kp, const State& s,
     std::fill(R.begin(), R.end(), 0.0);
     if (with_matrix) std::fill(K.begin(), K.end(), 0.0);
     E::evaluate(kp, tab.u, tab.p, data, R.data(), with_matrix ? K.data() : nullptr);
-    sink(std::span<const int>(gd, E::N), R.data(), with_matrix ? K.data() : nullptr);
+    sink(c, std::span<const int>(gd, E::N), R.data(), with_matrix ? K.data() : nullptr);
   }
 }
 
@@ -166,11 +167,14 @@ void FluidAssembler::assemble(const KernelParams& kp, const State& s, core::Spar
                               Eigen::VectorXd* r) const {
   std::vector<int> eqs;
   for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b) {
+    // Condensation needs the element matrix even for a residual alone.
+    const bool condense = condensation_ && !condensation_->empty();
     dispatch(tech_, mesh_.blocks[b].type, [&]<CellType TU, CellType TP>() {
       eqs.resize(NavierStokesElement<TU, TP>::N);
-      loop<TU, TP>(b, kp, s, nullptr, K != nullptr,
-                   [&](std::span<const int> gd, const double* Re, const double* Ke) {
+      loop<TU, TP>(b, kp, s, nullptr, K != nullptr || condense,
+                   [&](int c, std::span<const int> gd, double* Re, double* Ke) {
                      const int n = static_cast<int>(gd.size());
+                     if (condense) condensation_->condense(b, c, n, Ke, Re, K != nullptr);
                      for (int i = 0; i < n; ++i) eqs[i] = dofs_.equation(gd[i]);
                      if (K) K->add(eqs, Ke);
                      if (r)
@@ -191,9 +195,64 @@ void FluidAssembler::cell_residuals(const KernelParams& kp, const State& s,
     if (list.empty()) continue;
     dispatch(tech_, mesh_.blocks[b].type, [&]<CellType TU, CellType TP>() {
       loop<TU, TP>(b, kp, s, &list, false,
-                   [&](std::span<const int> gd, const double* Re, const double*) {
+                   [&](int, std::span<const int> gd, const double* Re, const double*) {
                      for (size_t i = 0; i < gd.size(); ++i) r_all[gd[i]] += Re[i];
                    });
+    });
+  }
+}
+
+double FluidAssembler::divergence_integral(const Eigen::VectorXd& x) const {
+  double total = 0;
+  for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b) {
+    dispatch(tech_, mesh_.blocks[b].type, [&]<CellType TU, CellType TP>() {
+      using E = NavierStokesElement<TU, TP>;
+      constexpr int D = E::D;
+      const core::CellBlock& blk = mesh_.blocks[b];
+      const core::Tabulation& tab = tabs_[b].u;
+      int gd[E::N];
+      double X[E::NU * D], dN[E::NU][D];
+      for (int c = 0; c < blk.num_cells(); ++c) {
+        auto nodes = blk.cell(c);
+        dofs_.cell_dofs(nodes, TU, gd);
+        for (int a = 0; a < E::NU; ++a)
+          for (int i = 0; i < D; ++i) X[a * D + i] = mesh_.node(nodes[a])[i];
+        for (int q = 0; q < tab.num_points; ++q) {
+          core::PointGeometry<D> g;
+          core::compute_jacobian<D>(E::NU, X, tab.gradients(q), g);
+          core::physical_gradients<D>(E::NU, tab.gradients(q), g, &dN[0][0]);
+          double div = 0;
+          for (int a = 0; a < E::NU; ++a)
+            for (int i = 0; i < D; ++i) div += dN[a][i] * x[gd[a * D + i]];
+          total += tab.weights[q] * g.detJ * div;
+        }
+      }
+    });
+  }
+  return total;
+}
+
+void FluidAssembler::add_pressure_integrals(Eigen::VectorXd& w_all) const {
+  for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b) {
+    dispatch(tech_, mesh_.blocks[b].type, [&]<CellType TU, CellType TP>() {
+      using E = NavierStokesElement<TU, TP>;
+      constexpr int D = E::D;
+      const core::CellBlock& blk = mesh_.blocks[b];
+      const BlockTab& tab = tabs_[b];
+      int gd[E::N];
+      double X[E::NU * D];
+      for (int c = 0; c < blk.num_cells(); ++c) {
+        auto nodes = blk.cell(c);
+        dofs_.cell_dofs(nodes, TU, gd);
+        for (int a = 0; a < E::NU; ++a)
+          for (int i = 0; i < D; ++i) X[a * D + i] = mesh_.node(nodes[a])[i];
+        for (int q = 0; q < tab.u.num_points; ++q) {
+          core::PointGeometry<D> g;
+          core::compute_jacobian<D>(E::NU, X, tab.u.gradients(q), g);
+          const double* P = tab.p.values(q);
+          for (int k = 0; k < E::NP; ++k) w_all[gd[E::NV + k]] += tab.u.weights[q] * g.detJ * P[k];
+        }
+      }
     });
   }
 }

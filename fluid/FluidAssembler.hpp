@@ -5,6 +5,7 @@
 //
 // Calling order:
 //   FluidAssembler as(mesh, dofs, technology, quadrature_degree);   // tabulations built here
+//   as.set_condensation(&sc);                             // optional (StaticCondensation.hpp)
 //   as.assemble(params, state, &K, &r);                   // free equations only (Newton)
 //   as.add_traction(face_set, h, t, &r, nullptr);         // Neumann data
 //   as.cell_residuals(params, state, cells, r_all);       // all DOFs (reaction forces)
@@ -31,6 +32,8 @@ core::CellType pressure_cell_type(ElementTechnology tech, core::CellType velocit
 // Whether the technology supports the cell type (and why not, for error messages).
 bool supports_cell_type(ElementTechnology tech, core::CellType t, std::string* why = nullptr);
 
+class StaticCondensation;
+
 class FluidAssembler {
  public:
   struct State {
@@ -55,7 +58,14 @@ class FluidAssembler {
   void add_traction(const core::CellBlock& faces, const std::vector<core::Expression>& value,
                     double t, Eigen::VectorXd* r_eq, Eigen::VectorXd* r_all) const;
 
+  // Integral of div u_h over the mesh, i.e. the net outflow of the discrete velocity in x.
+  double divergence_integral(const Eigen::VectorXd& x) const;
+  // Integral of every pressure shape function, added into w_all indexed by global DOF.
+  void add_pressure_integrals(Eigen::VectorXd& w_all) const;
+
   int quadrature_degree() const { return degree_; }
+  // Condense the cell-interior DOFs in assemble() (nullptr: off). Not owned.
+  void set_condensation(StaticCondensation* sc) { condensation_ = sc; }
 
  private:
   struct BlockTab {
@@ -67,6 +77,7 @@ class FluidAssembler {
   int degree_ = 0;
   std::vector<BlockTab> tabs_;                            // per mesh block
   std::map<core::CellType, core::Tabulation> face_tabs_;  // per face cell type
+  StaticCondensation* condensation_ = nullptr;
 
   template <core::CellType TU, core::CellType TP, class Sink>
   void loop(int block, const KernelParams& kp, const State& s, const std::vector<int>* cells,

@@ -133,6 +133,7 @@ FluidConfig parse_fluid_config(const ConfigNode& node, const core::FieldContext&
         e ? e->get_word("viscous_form", {"laplacian", "symmetric"}, "laplacian") : "laplacian";
     c.viscous_form = form == "laplacian" ? ViscousForm::laplacian : ViscousForm::symmetric;
     if (e) c.quadrature_degree = e->get_int("quadrature_degree", 0, core::Range::closed(0, 19));
+    if (e) c.static_condensation = e->get_bool("static_condensation", false);
     for (const auto& b : c.mesh.blocks) {
       std::string why;
       if (!supports_cell_type(c.technology, b.type, &why))

@@ -56,7 +56,8 @@ struct FluidConfig {
   double viscosity = 1.0;  // dynamic mu
   ElementTechnology technology = ElementTechnology::stabilized;
   ViscousForm viscous_form = ViscousForm::laplacian;
-  int quadrature_degree = 0;  // 0: automatic (2p + 1)
+  int quadrature_degree = 0;         // 0: automatic (2p + 1)
+  bool static_condensation = false;  // condense cell-centre velocity DOFs (quad9, hex27)
   StabilizationParams stabilization;
   TimeScheme scheme = TimeScheme::stationary;
   double theta = 1.0;

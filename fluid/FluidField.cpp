@@ -8,6 +8,7 @@
 #include "core/log/Log.hpp"
 #include "core/mesh/PointLocator.hpp"
 #include "fluid/FluidAssembler.hpp"
+#include "fluid/StaticCondensation.hpp"
 
 namespace fsci::fluid {
 
@@ -22,6 +23,7 @@ class FluidField::System : public core::NewtonSystem {
   }
   void apply_increment(const Eigen::VectorXd& dx, double scale) override {
     for (size_t e = 0; e < f_.free_dofs_.size(); ++e) f_.x_[f_.free_dofs_[e]] += scale * dx[e];
+    if (f_.condensation_) f_.condensation_->recover(dx, scale, f_.x_);
   }
 
  private:
@@ -64,11 +66,17 @@ FluidField::FluidField(FluidConfig config) : cfg_(std::move(config)) {
       owner_node[dofs_.dof(1, bn, 0)] = bn;
     }
   }
+  std::vector<char> prescribed(dofs_.num_dofs(), 0);
   for (int d = 0; d < dofs_.num_dofs(); ++d)
     if (owner[d]) {
       dofs_.constrain(d);
       bc_dofs_.push_back({d, owner_node[d], owner[d]});
+      prescribed[d] = 1;
     }
+  if (cfg_.static_condensation) {
+    condensation_ = std::make_unique<StaticCondensation>(mesh, dofs_, prescribed);
+    if (condensation_->empty()) condensation_.reset();
+  }
   dofs_.number_equations();
   free_dofs_.assign(dofs_.num_equations(), -1);
   for (int d = 0; d < dofs_.num_dofs(); ++d)
@@ -85,9 +93,27 @@ FluidField::FluidField(FluidConfig config) : cfg_(std::move(config)) {
 
   assembler_ =
       std::make_unique<FluidAssembler>(mesh, dofs_, cfg_.technology, cfg_.quadrature_degree);
+  assembler_->set_condensation(condensation_.get());
   newton_ = std::make_unique<core::NewtonSolver>(cfg_.newton, core::make_linear_solver(cfg_.linear),
                                                  "fluid.newton");
   system_ = std::make_unique<System>(*this);
+
+  // Enclosed flow: a pinned pressure and every boundary node's velocity prescribed.
+  if (cfg_.pressure_fix_position) {
+    const core::CellBlock boundary = core::extract_boundary(mesh);
+    bool enclosed = boundary.num_cells() > 0;
+    for (int f = 0; f < boundary.num_cells() && enclosed; ++f)
+      for (int n : boundary.cell(f))
+        for (int i = 0; i < dim; ++i)
+          enclosed = enclosed && dofs_.is_constrained(dofs_.dof(0, n, i));
+    if (enclosed) {
+      Eigen::VectorXd w_all = Eigen::VectorXd::Zero(dofs_.num_dofs());
+      assembler_->add_pressure_integrals(w_all);
+      volume_ = w_all.sum();
+      pressure_weights_ = Eigen::VectorXd::Zero(dofs_.num_equations());
+      for (int e : p_eqs_) pressure_weights_[e] = w_all[free_dofs_[e]];
+    }
+  }
 
   // Reaction-force cells: every cell with a node on the monitored boundary.
   for (const auto& fm : cfg_.forces) {
@@ -126,8 +152,10 @@ FluidField::FluidField(FluidConfig config) : cfg_(std::move(config)) {
   hist_ = Eigen::VectorXd::Zero(dofs_.num_dofs());
   kp_ = kernel_params();
   core::logger("fluid")->info(
-      "{} nodes, {} DOFs ({} free), {} cells, {} elements, quadrature degree {}", mesh.num_nodes(),
-      dofs_.num_dofs(), dofs_.num_equations(), mesh.num_cells(),
+      "{} nodes, {} DOFs ({} equations, {} condensed), {} cells, {} elements, quadrature "
+      "degree {}",
+      mesh.num_nodes(), dofs_.num_dofs(), dofs_.num_equations(),
+      condensation_ ? condensation_->num_condensed_dofs() : 0, mesh.num_cells(),
       cfg_.technology == ElementTechnology::taylor_hood ? "Taylor-Hood" : "stabilized",
       assembler_->quadrature_degree());
 }
@@ -192,6 +220,9 @@ void FluidField::evaluate(Eigen::VectorXd& r, core::SparseMatrix* J) {
   assembler_->assemble(kp, s, J, &r);
   for (const auto& tr : cfg_.traction)
     assembler_->add_traction(*cfg_.mesh.find_face_set(tr.boundary), tr.value, t_new_, &r, nullptr);
+  // Compatible continuity equations of an enclosed flow (see the header).
+  if (pressure_weights_.size() > 0)
+    r -= (assembler_->divergence_integral(x_) / volume_) * pressure_weights_;
 }
 
 core::SolveReport FluidField::solve_step(const core::InterfaceData&, core::InterfaceData&) {
@@ -210,7 +241,8 @@ core::SolveReport FluidField::solve_step(const core::InterfaceData&, core::Inter
       rep.failure = std::string("fluid: Stokes initial guess failed: ") + e.what();
       return rep;
     }
-    system_->apply_increment(dx, -1.0);
+    dx = -dx;  // the Newton direction, as apply_increment() expects it
+    system_->apply_increment(dx, 1.0);
   }
   picard_left_ = cfg_.picard_iterations;
   last_newton_ = newton_->solve(*system_, J_);

@@ -20,6 +20,22 @@
 //                      otherwise; the first step is backward Euler
 // All Dirichlet data, tractions and body forces are evaluated at t_n+1.
 //
+// Enclosed flows (velocity prescribed on the whole boundary, pressure pinned at one node): the
+// interpolated boundary velocity generally has a small net flux eps = int div u_h = O(h^2) (on
+// tet4 it does; on box-aligned hex8 it happens to vanish), so the discrete continuity equations
+// are incompatible and pinning a node would put all of eps there as a point source, which the
+// PSPG pressure Laplacian (tau ~ h^2) turns into a pressure spike growing like 1/h that pollutes
+// the whole boundary layer (Bochev & Lehoucq, "On the finite element solution of the pure
+// Neumann problem", SIAM Review 47, 2005). The field therefore solves div u_h = eps/|Omega|
+// weakly (the zero-mean Lagrange-multiplier solution, whose multiplier is known from the data),
+// which makes the pinned row redundant; the Jacobian is unchanged because eps depends only on
+// the Dirichlet values.
+//
+// Static condensation (element.static_condensation, StaticCondensation.hpp): the cell-centre
+// velocity DOFs of quad9/hex27 get no equation; evaluate() returns the condensed residual and
+// Jacobian and every increment recovers the centre values, so Newton's iterates are those of
+// the full system.
+//
 // Monolithic access: the residual and Jacobian over free equations (evaluate()), and the
 // Jacobian split into velocity and pressure blocks A_uu, A_up, A_pu, A_pp (jacobian_blocks()).
 #include <Eigen/Dense>
@@ -39,6 +55,7 @@ class XdmfWriter;
 namespace fsci::fluid {
 
 class FluidAssembler;
+class StaticCondensation;
 
 class FluidField : public core::Field {
  public:
@@ -77,7 +94,8 @@ class FluidField : public core::Field {
   struct Blocks {
     core::SparseMatrixType uu, up, pu, pp;
   };
-  // The last assembled Jacobian split by the velocity / pressure equations.
+  // The last assembled Jacobian split by the velocity / pressure equations (with static
+  // condensation: of the condensed system, without the cell-centre velocities).
   Blocks jacobian_blocks() const;
   const std::vector<int>& velocity_equations() const { return vel_eqs_; }
   const std::vector<int>& pressure_equations() const { return p_eqs_; }
@@ -94,6 +112,7 @@ class FluidField : public core::Field {
   class System;
   FluidConfig cfg_;
   core::DofMap dofs_;
+  std::unique_ptr<StaticCondensation> condensation_;  // element.static_condensation
   std::unique_ptr<FluidAssembler> assembler_;
   std::unique_ptr<core::NewtonSolver> newton_;
   std::unique_ptr<System> system_;
@@ -110,6 +129,10 @@ class FluidField : public core::Field {
   std::vector<int> free_dofs_;  // equation -> global DOF
   std::vector<int> vel_eqs_, p_eqs_;
   std::vector<std::vector<std::pair<int, int>>> force_cells_;  // per force monitor
+  // Enclosed flow: int q_k per equation (zero for velocity equations) and |Omega|; empty if the
+  // flow is not enclosed.
+  Eigen::VectorXd pressure_weights_;
+  double volume_ = 0;
 
   Eigen::VectorXd x_, x_n_, x_nm1_, udot_n_, hist_;
   bool has_hist_ = false;

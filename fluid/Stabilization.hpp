@@ -6,9 +6,9 @@
 // 2010):  G = s * J^{-T} J^{-1},  G_ij = sum_k (dxi_k/dx_i)(dxi_k/dx_j),
 // with s = p^2 so that G measures the nodal spacing h/p of quadratic cells. The reference
 // cells are those of CellType.hpp ([-1,1] tensor cells, unit simplices), as in 4C: a simplex
-// therefore sees a metric about 4 times smaller than a tensor cell of the same size, i.e. more
-// stabilization, which P1/P1 tetrahedra need (with the tensor-cell scaling their pressure is
-// visibly under-stabilized on the Beltrami test).
+// therefore sees a metric about 4 times smaller than a tensor cell of the same size, i.e. a
+// larger tau. On the P1/P1 tet4 Beltrami test this gives a 2.4 times smaller pressure error
+// than the tensor-cell scaling (C_I = 576 instead of 36), with the same rates (u 2/1, p 1.6).
 //
 //   tau_M = ( (2/dt)^2 + u.G.u + C_I nu^2 G:G )^{-1/2}        [time]
 //   tau_C = 1 / (tau_M tr G)                                  [length^2 / time]

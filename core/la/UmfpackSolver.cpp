@@ -59,6 +59,15 @@ const char* umfpack_reason(SuiteSparse_long status) {
 UmfpackSolver::UmfpackSolver() : control_(UMFPACK_CONTROL), info_(UMFPACK_INFO) {
   umfpack_dl_defaults(control_.data());
   control_[UMFPACK_PRL] = 0;  // failures are reported by exceptions, not printed
+  // Finite-element patterns are structurally symmetric (built from the cell connectivity), but
+  // the automatic choice falls back to the unsymmetric strategy (COLAMD) when more than 10 % of
+  // the diagonal is zero, as in Taylor-Hood saddle-point systems. The symmetric strategy (AMD
+  // on A + A^T, diagonal pivots preferred) needs 3.6x fewer flops and 2x less fill there (DFG
+  // 2D-1 Q2/Q1, 11k equations: numeric 41 ms instead of 77 ms) and its factors are accurate
+  // enough that iterative refinement (one more solve and residual per solve, 2.8 -> 15 ms) buys
+  // nothing: relative residual 1e-14 without it (bench/bench_fluid_dfg --umfpack-study).
+  control_[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
+  control_[UMFPACK_IRSTEP] = 0;
 }
 
 UmfpackSolver::~UmfpackSolver() {

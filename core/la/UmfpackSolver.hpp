@@ -5,7 +5,7 @@
 //
 // Calling order: factorize(A) [symbolic analysis when A.pattern_id() changed, numeric always],
 // then any number of solve(b, x). The index arrays are converted to 64 bit once per pattern and
-// A's values are copied at factorize(), so solve() (which does iterative refinement against A)
+// A's values are copied at factorize(), so solve() (which may refine against A; off by default)
 // depends on nothing the caller may change or free afterwards. Workspaces are kept across calls.
 #include <cstdint>
 #include <vector>

@@ -115,6 +115,11 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
     } else {  // dfg-channel
       DfgChannelParams p;
       p.level = n.get_int("level", p.level, Range::closed(0, 8));
+      p.cells_per_quarter = n.get_int("cells_per_quarter", 0, Range::closed(0, 2560));
+      p.radial_cells = n.get_int("radial_cells", 0, Range::closed(0, 1536));
+      p.radial_grading = n.get_number("radial_grading", p.radial_grading, Range::positive());
+      p.outflow_coarsening =
+          n.get_number("outflow_coarsening", p.outflow_coarsening, Range::closed(1, 1000));
       p.type = parse_cell_type(n, "element", 2, p.type);
       mesh = make_dfg_channel(p);
     }

@@ -1,5 +1,7 @@
 #include "core/util/Allocator.hpp"
 
+#include <cstdlib>  // brings in <features.h>, which defines __GLIBC__ for the test below
+
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif

@@ -11,6 +11,8 @@
 //    downstream column coarsens geometrically from h to 5 h at the outflow.
 // Level 0: q = 10 cells per quarter of the cylinder (40 around), 6 radial cells, 1253 cells in
 // all; every level doubles every count (grading ratios stay fixed, so every cell size halves).
+// cells_per_quarter = q and radial_cells give meshes between and below the levels: every
+// Cartesian count is its level-0 value times s = q / 10, rounded (s = 2^level: the levels).
 // All straight edges are affine in the parameter, so only the cylinder is curved.
 //
 // Resulting quality: first radial layer 0.57 of the tangential size at mid-side, 1.05 on the
@@ -44,8 +46,6 @@ using Point = std::array<double, 2>;
 // Level-0 layout constants (see the header comment).
 constexpr int kCellsPerQuarter = 10;
 constexpr int kRadialCells = 6;
-constexpr double kRadialGrading = 3.0;      // last / first radial cell of the O-grid
-constexpr double kOutflowCoarsening = 5.0;  // last / first cell of the downstream column
 
 void validate(const DfgChannelParams& p) {
   auto fail = [](const std::string& what) {
@@ -53,6 +53,12 @@ void validate(const DfgChannelParams& p) {
   };
   if (cell_dim(p.type) != 2) fail("needs a 2D cell type, got " + std::string(cell_name(p.type)));
   if (p.level < 0 || p.level > 12) fail("level must be in [0, 12]");
+  if (p.cells_per_quarter < 0 || p.cells_per_quarter > 40960)
+    fail("cells_per_quarter must be in [1, 40960] (0: from the level)");
+  if (p.radial_cells < 0 || p.radial_cells > 24576)
+    fail("radial_cells must be in [1, 24576] (0: from the level)");
+  if (!(p.radial_grading > 0) || !(p.outflow_coarsening >= 1))
+    fail("radial_grading must be > 0 and outflow_coarsening >= 1");
   if (!(p.length > 0) || !(p.height > 0) || !(p.cylinder_radius > 0))
     fail("length, height and cylinder_radius must be > 0");
   const double cx = p.cylinder_center[0], cy = p.cylinder_center[1], r = p.cylinder_radius;
@@ -73,11 +79,14 @@ Mesh make_dfg_channel(const DfgChannelParams& p) {
   const double w = std::min(2 * r, r + 0.4 * clearance);
 
   const int f = 1 << p.level;
-  const int q = kCellsPerQuarter * f, mr = kRadialCells * f;
+  const int q = p.cells_per_quarter > 0 ? p.cells_per_quarter : kCellsPerQuarter * f;
+  const int mr = p.radial_cells > 0 ? p.radial_cells : kRadialCells * f;
+  const double s = static_cast<double>(q) / kCellsPerQuarter;  // 2^level for the levels
+  auto scaled = [s](int n0) { return std::max(1, static_cast<int>(std::lround(n0 * s))); };
   const double h0 = 2 * w / kCellsPerQuarter;  // level-0 cell size at the square
   // Cells of size about h0 (rounded up from a quarter on, away from ties such as 0.11 / 0.02).
   auto count = [&](double len) {
-    return std::max(1, static_cast<int>(std::floor(len / h0 + 0.75))) * f;
+    return scaled(std::max(1, static_cast<int>(std::floor(len / h0 + 0.75))));
   };
 
   const double x0 = 0, x1 = cx - w, x2 = cx + w, x3 = L;
@@ -86,9 +95,9 @@ Mesh make_dfg_channel(const DfgChannelParams& p) {
   // Downstream: cell size growing geometrically from h0 to g h0 over the length d takes
   // about d ln(g) / (h0 (g - 1)) cells.
   const double d = x3 - x2;
-  const double g = std::max(1.0, std::min(kOutflowCoarsening, d / h0));
+  const double g = std::max(1.0, std::min(p.outflow_coarsening, d / h0));
   const double n_down_exact = g > 1.0 ? d * std::log(g) / (h0 * (g - 1)) : d / h0;
-  const int n_down = std::max(1, static_cast<int>(std::lround(n_down_exact))) * f;
+  const int n_down = scaled(std::max(1, static_cast<int>(std::lround(n_down_exact))));
 
   std::vector<Mesh> parts;
   // Cartesian patch [xa, xb] x [ya, yb]; side names for xmin, xmax, ymin, ymax.
@@ -123,7 +132,7 @@ Mesh make_dfg_channel(const DfgChannelParams& p) {
   for (int k = 0; k < 4; ++k) {
     StructuredParams sp;
     sp.n = {mr, q, 1};
-    sp.grading = {kRadialGrading, 1.0, 1.0};
+    sp.grading = {p.radial_grading, 1.0, 1.0};
     sp.type = p.type;
     sp.block_name = "fluid";
     sp.side_names = {"cylinder", "_internal", "_internal", "_internal", "_internal", "_internal"};

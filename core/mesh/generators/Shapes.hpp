@@ -45,6 +45,13 @@ Mesh make_torus(const TorusParams& p);
 
 struct DfgChannelParams {
   int level = 0;                // refinement level: cells double per direction with each level
+  // Meshes between or below the levels: cells per quarter of the cylinder and radial cells of
+  // the O-grid (0 = 10 * 2^level and 6 * 2^level). All Cartesian cell counts scale with
+  // cells_per_quarter / 10 like they do with 2^level.
+  int cells_per_quarter = 0;
+  int radial_cells = 0;
+  double radial_grading = 3.0;      // last / first radial cell of the O-grid
+  double outflow_coarsening = 5.0;  // last / first cell of the downstream column (at most)
   CellType type = CellType::quad9;
   double length = 2.2, height = 0.41;
   std::array<double, 2> cylinder_center = {0.2, 0.2};

@@ -187,6 +187,73 @@ TEST(DfgChannelQuality, SmallCellsAtCylinderModerateAspectSmoothSizes) {
   }
 }
 
+// Explicit cell counts: cells_per_quarter = 20 and radial_cells = 12 are level 1 exactly;
+// coarser meshes scale every Cartesian count with q / 10 (rounded); radial_grading and
+// outflow_coarsening set the ratio of the last to the first cell of the O-grid's radial lines
+// and of the downstream column.
+TEST(DfgChannelCounts, ExplicitCountsMatchLevelsAndScale) {
+  DfgChannelParams l1;
+  l1.level = 1;
+  l1.type = CellType::quad9;
+  DfgChannelParams e = l1;
+  e.level = 0;
+  e.cells_per_quarter = 20;
+  e.radial_cells = 12;
+  const Mesh a = make_dfg_channel(l1), b = make_dfg_channel(e);
+  ASSERT_EQ(a.num_nodes(), b.num_nodes());
+  ASSERT_EQ(a.num_cells(), b.num_cells());
+  double dmax = 0;
+  for (int n = 0; n < a.num_nodes(); ++n)
+    dmax = std::max(dmax, std::hypot(a.node(n)[0] - b.node(n)[0], a.node(n)[1] - b.node(n)[1]));
+  EXPECT_EQ(dmax, 0.0);
+
+  // q = 6, mr = 4, downstream coarsening 20: O-grid 4 * 6 * 4 = 96 cells; Cartesian counts
+  // scaled by 0.6 from level 0 (5 upstream, 5 below, 6 above -> 3, 3, 4) and the downstream
+  // count round(1.9 ln 20 / (0.02 * 19)) = 15 -> 9:
+  // 96 + 3 * (3 + 6 + 4) + 6 * (3 + 4) + 9 * (3 + 6 + 4) = 294 cells.
+  DfgChannelParams c;
+  c.type = CellType::quad9;
+  c.cells_per_quarter = 6;
+  c.radial_cells = 4;
+  c.outflow_coarsening = 20;
+  const Mesh m = make_dfg_channel(c);
+  EXPECT_EQ(m.num_cells(), 294);
+  EXPECT_TRUE(find_inverted_cells(m).empty());
+  EXPECT_EQ(m.find_face_set("cylinder")->num_cells(), 24);
+  for (int node : m.face_set_nodes("cylinder"))
+    EXPECT_NEAR(std::hypot(m.node(node)[0] - kCx, m.node(node)[1] - kCy), kR, 1e-15);
+  const double exact = kL * kH - kPi * kR * kR;
+  EXPECT_NEAR(mesh_volume(m), exact + 24 * testing::arc_segment_deficit(kR, 2 * kPi / 24, 2),
+              1e-13 * exact);
+  testing::expect_sets_cover_boundary<2>(m, {"inflow", "outflow", "walls", "cylinder"});
+}
+
+TEST(DfgChannelCounts, GradingAndCoarseningRatios) {
+  DfgChannelParams p;
+  p.type = CellType::quad4;
+  p.cells_per_quarter = 8;
+  p.radial_cells = 5;
+  p.radial_grading = 4.0;
+  p.outflow_coarsening = 12.0;
+  const Mesh m = make_dfg_channel(p);
+  // Radial line through (cx + r, cy) (the O-grid's symmetry line, y = cy): nodes at x > cx.
+  std::vector<double> xr, xd;
+  for (int n = 0; n < m.num_nodes(); ++n) {
+    const double x = m.node(n)[0], y = m.node(n)[1];
+    if (std::abs(y - kCy) > 1e-12) continue;
+    if (x > kCx && x < kCx + 2 * kR + 1e-12) xr.push_back(x);
+    if (x >= kCx + 2 * kR - 1e-12) xd.push_back(x);
+  }
+  std::sort(xr.begin(), xr.end());
+  std::sort(xd.begin(), xd.end());
+  ASSERT_EQ(xr.size(), 6u);  // 5 radial cells
+  EXPECT_NEAR((xr[5] - xr[4]) / (xr[1] - xr[0]), 4.0, 1e-9);
+  ASSERT_GE(xd.size(), 3u);
+  const size_t k = xd.size() - 1;
+  EXPECT_NEAR((xd[k] - xd[k - 1]) / (xd[1] - xd[0]), 12.0, 1e-9);
+  EXPECT_NEAR(xd[k], kL, 1e-12);
+}
+
 TEST(DfgChannelInput, RejectsBadParameters) {
   DfgChannelParams p;
   p.cylinder_center = {0.03, 0.2};
@@ -196,6 +263,15 @@ TEST(DfgChannelInput, RejectsBadParameters) {
   EXPECT_THROW(make_dfg_channel(p), std::invalid_argument);
   p = {};
   p.level = -1;
+  EXPECT_THROW(make_dfg_channel(p), std::invalid_argument);
+  p = {};
+  p.cells_per_quarter = -2;
+  EXPECT_THROW(make_dfg_channel(p), std::invalid_argument);
+  p = {};
+  p.radial_grading = 0;
+  EXPECT_THROW(make_dfg_channel(p), std::invalid_argument);
+  p = {};
+  p.outflow_coarsening = 0.5;
   EXPECT_THROW(make_dfg_channel(p), std::invalid_argument);
 }
 

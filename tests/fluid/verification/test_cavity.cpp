@@ -81,12 +81,33 @@ TEST(Cavity, MatchesGhiaCenterlines) {
   EXPECT_LT(mutual, 1e-3);
 }
 
-TEST(Cavity, DISABLED_TaylorHoodFine) {
-  FluidField f(
+// Mesh convergence of the Q2/Q1 solution used above: 32 x 32 against 64 x 64 cells on the
+// Ghia centrelines. The two differ by far less than either differs from Ghia's table, so the
+// ~9e-3 deviation asserted above is the reference's, not the mesh's.
+TEST(Cavity, TaylorHoodMeshConverged) {
+  FluidField coarse(test::parse_scene("configs/cavity-re100.yaml"));
+  FluidField fine(
       test::parse_scene("configs/cavity-re100.yaml", {"fields.fluid.mesh.cells=[64, 64]"}));
-  auto rep = test::solve_once(f);
-  ASSERT_TRUE(rep.converged) << rep.failure;
-  std::printf("cavity Q2/Q1 64x64: max |u - u_Ghia| = %.2e\n", max_deviation(f));
+  for (FluidField* f : {&coarse, &fine}) {
+    auto rep = test::solve_once(*f);
+    ASSERT_TRUE(rep.converged) << rep.failure;
+  }
+  const double dev_fine = max_deviation(fine);
+  std::printf("cavity Q2/Q1 64x64: max |u - u_Ghia| = %.2e\n", dev_fine);
+  EXPECT_LT(dev_fine, 1.2e-2);
+  core::PointLocator lc(coarse.mesh(), 1e-8), lf(fine.mesh(), 1e-8);
+  const auto uc = coarse.nodal_velocity(), uf = fine.nodal_velocity();
+  double diff = 0;
+  for (int k = 0; k < 17; ++k)
+    for (const std::array<double, 3> x :
+         {std::array<double, 3>{0.5, kGhiaY[k], 0}, std::array<double, 3>{kGhiaX[k], 0.5, 0}}) {
+      auto a = lc.evaluate_at(x, uc, 2);
+      auto b = lf.evaluate_at(x, uf, 2);
+      ASSERT_TRUE(a && b);
+      diff = std::max({diff, std::abs((*a)[0] - (*b)[0]), std::abs((*a)[1] - (*b)[1])});
+    }
+  std::printf("cavity: max |Q2/Q1 32x32 - 64x64| on the centrelines = %.2e\n", diff);
+  EXPECT_LT(diff, 1e-3);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <tuple>
 
 #include "../FluidTestUtil.hpp"
 
@@ -49,9 +50,27 @@ TEST(Dfg2d1, TaylorHoodLevel0And1) {
   EXPECT_LE(b.iterations, 6);
 }
 
-TEST(Dfg2d1, DISABLED_Level2) {
-  run(2);
-  run(1, "fields.fluid.element.quadrature_degree=7");
+// The coarse curved meshes of bench/bench_fluid_dfg.cpp (cells_per_quarter x radial_cells,
+// downstream coarsening 20) that reach the speed targets, c_D within 1e-3 and 1e-4.
+// Measured (Newton converged): 6 x 4 (2,861 DOFs) 5.05e-4, 8 x 4 (4,533 DOFs) 3.61e-5.
+TEST(Dfg2d1, CoarseCurvedMeshesReachBenchmarkTargets) {
+  const std::string coarse = "fields.fluid.mesh.outflow_coarsening=20";
+  auto mesh = [&](int q, int mr) {
+    return std::vector<std::string>{"fields.fluid.mesh.level=0",
+                                    "fields.fluid.mesh.cells_per_quarter=" + std::to_string(q),
+                                    "fields.fluid.mesh.radial_cells=" + std::to_string(mr), coarse};
+  };
+  for (auto [q, mr, bound] : {std::tuple{6, 4, 1e-3}, std::tuple{8, 4, 1e-4}}) {
+    FluidField f(test::parse_scene("configs/dfg-2d-1.yaml", mesh(q, mr)));
+    auto rep = test::solve_once(f);
+    ASSERT_TRUE(rep.converged) << rep.failure;
+    std::map<std::string, double> row;
+    f.monitor(row);
+    const double err = std::abs(row["c_d"] - kCd) / kCd;
+    std::printf("DFG 2D-1 %d x %d (%d DOFs, %d Newton): c_d %.8f (rel err %.2e)\n", q, mr,
+                f.num_dofs(), rep.iterations, row["c_d"], err);
+    EXPECT_LT(err, bound);
+  }
 }
 
 TEST(Dfg2d1, StabilizedQ2Q2Level0) {
