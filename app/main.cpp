@@ -67,17 +67,19 @@ int main(int argc, char** argv) {
   }
   const std::string cmd = args[0];
   if (cmd == "help" || cmd == "--help" || cmd == "-h") {
-    if (args.size() > 1 && args[1] == "run") std::cout << kRunHelp;
-    else if (args.size() > 1 && args[1] == "check") std::cout << kCheckHelp;
-    else std::cout << kUsage;
+    if (args.size() > 1 && args[1] == "run")
+      std::cout << kRunHelp;
+    else if (args.size() > 1 && args[1] == "check")
+      std::cout << kCheckHelp;
+    else
+      std::cout << kUsage;
     return 0;
   }
   if (cmd == "version" || cmd == "--version") {
     std::cout << "fsci " << FSCI_VERSION << " (" << FSCI_GIT_HASH << ")\n";
     return 0;
   }
-  if (cmd != "run" && cmd != "check")
-    return bad_usage("unknown command '" + cmd + "'", kUsage);
+  if (cmd != "run" && cmd != "check") return bad_usage("unknown command '" + cmd + "'", kUsage);
 
   const char* help = cmd == "run" ? kRunHelp : kCheckHelp;
   fsci::coupling::RunOptions opt;

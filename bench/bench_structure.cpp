@@ -1,21 +1,30 @@
-// Structure field benchmark: element kernel and assembly throughput, and Cook's membrane
-// (compressible Neo-Hooke, plane strain, 10 load steps) mesh convergence with wall times.
+// Structure field benchmark: element kernel and assembly throughput, Cook's membrane
+// (compressible Neo-Hooke, plane strain, 10 load steps) mesh convergence with wall times, and
+// the time per Newton step against DOFs for the direct and iterative solvers.
 //
-//   bench_structure [--out FILE] [--quick] [--kernels-only] [--cooks-only]
+//   bench_structure [--out FILE.md] [--csv FILE.csv] [--quick] [--kernels-only] [--cooks-only]
+//                   [--case Q1:N|Q2:N ...] [--repeat R]
+//   bench_structure --solver-study [--max-dofs D] [--direct-limit S] [--out FILE.md]
 //
 // 1. Kernels: the hex8 Neo-Hooke internal force + tangent on a distorted 16^3 box (kernel only,
 //    element data in cache), F-bar and linear elasticity alongside, in elements per second.
 // 2. Assembly: StructureField::evaluate (all cells, scatter into the fixed pattern, residual),
 //    elements per second; the ratio to the kernel alone is the scatter's share.
-// 3. Cook's membrane: u_y(48, 52) for Q1 and Q2 at N = 2 ... 64 against the deal.II code-gallery
-//    series (Pelteret & McBride 2016, doi:10.5281/zenodo.1228964), Newton iterations, wall time
-//    of the 10 load steps (setup excluded) and per Newton iteration. The FEniCSx 0.5 peer on the
-//    same machine type needs 0.074 s for Q2 8x8 and 1.6 s for Q1 64x64 (the same 40 iterations).
+// 3. Cook's membrane: u_y(48, 52) for Q1 and Q2 at N = 2 ... 64 (or the --case list) against the
+//    deal.II code-gallery series (Pelteret & McBride 2016, doi:10.5281/zenodo.1228964), Newton
+//    iterations, setup time, wall time of the 10 load steps and per Newton iteration; --csv
+//    writes one row per case (bench/run_cooks_vs_peer.py reads it and runs the FEniCSx peer
+//    beside it).
+// 4. --solver-study: a hex8 Neo-Hooke cantilever from ~250 to ~1e6 DOFs; assembly and one
+//    Newton step's linear solve with CHOLMOD, UMFPACK and CG + incomplete Cholesky. Direct
+//    solvers are skipped where the DOFs^2 trend predicts more than --direct-limit seconds.
 //
 // Kernel and assembly rates use this thread's CPU time (best of 3); Cook's times are wall clock
-// (best of 3 for short runs). The machine is noisy: compare rows of one run.
-// The BLAS in use (reference or OpenBLAS) matters for CHOLMOD on the larger meshes.
+// (best of 3 for N <= 16 unless --repeat). The machine is noisy: compare rows of one run.
+// The BLAS in use (reference or OpenBLAS) and OPENBLAS_NUM_THREADS matter for the supernodal
+// CHOLMOD and UMFPACK on the larger meshes.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -31,6 +40,7 @@
 #include "core/log/Log.hpp"
 #include "core/mesh/generators/Shapes.hpp"
 #include "core/mesh/generators/Structured.hpp"
+#include "core/util/Allocator.hpp"
 #include "structure/StructureField.hpp"
 #include "structure/elements/SolidKernel.hpp"
 
@@ -130,11 +140,12 @@ double assembly_rate(int n, structure::Technology tech, int& cells) {
 
 struct CooksRow {
   std::string element;
-  int n, dofs, its;
-  double uy, t_solve;
+  int n = 0, dofs = 0, its = 0;
+  double uy = 0, t_setup = 1e300, t_solve = 1e300;
+  std::string its_per_step;
 };
 
-CooksRow cooks(const std::string& element, int n) {
+structure::StructureConfig cooks_config(const std::string& element, int n) {
   structure::StructureConfig c;
   c.dim = 2;
   c.newton.abs_residual = 1e-10;
@@ -156,17 +167,26 @@ CooksRow cooks(const std::string& element, int n) {
       structure::ScalarFunction(0.0), structure::ScalarFunction(core::Expression("0.0625*t")),
       structure::ScalarFunction(0.0)});
   c.neumann.push_back(nc);
+  return c;
+}
+
+// One Cook's run: t_setup = mesh + field construction (pattern, symbolic set-up), t_solve = the
+// 10 load steps; both the minimum over `repeats` fresh runs.
+CooksRow cooks(const std::string& element, int n, int repeats) {
   structure::MonitorConfig m;
   m.name = "uy_tip";
   m.component = 1;
   m.point = std::array<double, 3>{48, 52, 0};
-  CooksRow row{element, n, 0, 0, 0, 0};
-  const int repeats = n <= 16 ? 3 : 1;
-  row.t_solve = 1e300;
+  CooksRow row;
+  row.element = element;
+  row.n = n;
   for (int rep = 0; rep < repeats; ++rep) {
-    structure::StructureField f(c);
+    const double ts = now();
+    structure::StructureField f(cooks_config(element, n));
+    row.t_setup = std::min(row.t_setup, now() - ts);
     row.dofs = f.dof_map().num_dofs();
     int its = 0;
+    std::string per_step;
     const double t0 = now();
     for (int s = 1; s <= 10; ++s) {
       f.prepare_step(0.1 * s, 0.1);
@@ -174,18 +194,166 @@ CooksRow cooks(const std::string& element, int n) {
       if (!rep_s.converged)
         std::fprintf(stderr, "cooks %s %d: %s\n", element.c_str(), n, rep_s.failure.c_str());
       its += rep_s.iterations;
+      per_step += (s > 1 ? " " : "") + std::to_string(rep_s.iterations);
       f.commit_step();
     }
     row.t_solve = std::min(row.t_solve, now() - t0);
     row.its = its;
+    row.its_per_step = per_step;
     row.uy = f.monitor_value(m);
   }
   return row;
 }
 
 // The gallery's printed values (their rounding is part of the reference).
+// ---- time per Newton step against DOFs (hex8 Neo-Hooke cantilever, 3D) ----
+
+struct SolverStudyOptions {
+  double max_dofs = 1.1e6;
+  double direct_limit_s = 60.0;  // skip a direct solver whose predicted time exceeds this
+};
+
+// A 4 x 1 x 1 box, 4n x n x n hex8 cells, clamped at x = 0, a dead shear traction at x = 4.
+structure::StructureConfig cantilever_config(int n) {
+  structure::StructureConfig c;
+  c.dim = 3;
+  structure::BodyConfig b;
+  b.mesh = core::make_box({0, 0, 0}, {4, 1, 1}, {4 * n, n, n}, CellType::hex8);
+  b.material.model = structure::MaterialModel::neo_hooke;
+  b.material.elastic = {1.0, 0.3};
+  c.bodies.push_back(std::move(b));
+  structure::DirichletConfig dc;
+  dc.boundary = {0, "xmin", true};
+  dc.components = {0, 1, 2};
+  dc.values.assign(3, structure::ScalarFunction(0.0));
+  c.dirichlet.push_back(dc);
+  structure::NeumannConfig nc;
+  nc.boundary = {0, "xmax", true};
+  nc.traction = structure::VectorFunction(std::array<structure::ScalarFunction, 3>{
+      structure::ScalarFunction(0.0), structure::ScalarFunction(0.0),
+      structure::ScalarFunction(-1e-3)});
+  c.neumann.push_back(nc);
+  return c;
+}
+
+struct SolverTiming {
+  bool run = false;
+  double first = 0, repeat = 0;  // first call (with analysis), second call (numeric only)
+  int its = 0;
+  std::string note;
+};
+
+// factorize + solve twice: the second call is what a Newton iteration with a fixed pattern costs.
+SolverTiming time_solver(const core::LinearSolverParams& lp, const core::SparseMatrix& K,
+                         const Eigen::VectorXd& b) {
+  SolverTiming t;
+  auto solver = core::make_linear_solver(lp);
+  Eigen::VectorXd x(b.size());
+  try {
+    for (int call = 0; call < 2; ++call) {
+      const double t0 = now();
+      solver->factorize(K);
+      solver->solve(b, x);
+      (call == 0 ? t.first : t.repeat) = now() - t0;
+    }
+    t.run = true;
+    t.its = solver->stats().last_iterations;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.1e", (K.eigen() * x - b).norm() / b.norm());
+    t.note = buf;
+  } catch (const core::LinearSolverError& e) {
+    t.note = e.what();
+  }
+  return t;
+}
+
+void solver_study(const SolverStudyOptions& o, std::ostringstream& md) {
+  core::LinearSolverParams lps[3];
+  lps[0].kind = core::LinearSolverKind::cholmod;
+  lps[1].kind = core::LinearSolverKind::umfpack;
+  lps[2].kind = core::LinearSolverKind::cg;
+  lps[2].tolerance = 1e-8;
+  lps[2].max_iterations = 20000;
+  md << "## Time per Newton step against DOFs (hex8 Neo-Hooke cantilever, 3D)\n\n"
+     << "Box 4 x 1 x 1, 4n x n x n hex8 cells (2x2x2 Gauss), Neo-Hooke (E = 1, nu = 0.3), "
+        "clamped at x = 0, dead traction at x = 4; tangent at the undeformed state. assembly: "
+        "StructureField::evaluate (residual + tangent into the fixed pattern). Solver columns: "
+        "numeric factorization + solve as in every Newton iteration after the first (the "
+        "symbolic analysis is reused), first call with the analysis in parentheses; CG: "
+        "core::CgSolver, incomplete Cholesky (Eigen IncompleteCholesky, AMD order) rebuilt per "
+        "call, relative residual 1e-8, iterations in brackets. A direct solver is skipped once "
+        "its time predicted from the previous size with t ~ DOFs^2 (3D nested-dissection "
+        "scaling) exceeds "
+     << o.direct_limit_s << " s. Wall clock, one run each.\n\n"
+     << "| n | DOFs | equations | nonzeros | assembly [s] | CHOLMOD [s] | UMFPACK [s] | CG + IC "
+        "[s] [its] | true rel. residual (CHOLMOD / UMFPACK / CG) |\n"
+     << "|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  double last_dofs[3] = {0, 0, 0}, last_time[3] = {0, 0, 0};
+  for (int n : {2, 4, 6, 9, 14, 20, 30, 43}) {
+    const double est_dofs = 3.0 * (4 * n + 1) * (n + 1) * (n + 1);
+    if (est_dofs > o.max_dofs) break;
+    structure::StructureField f(cantilever_config(n));
+    f.prepare_step(1.0, 1.0);
+    Eigen::VectorXd r;
+    f.evaluate(r, &f.tangent());  // first touch of the pattern's pages
+    double t_asm = 1e300;
+    for (int rep = 0; rep < 2; ++rep) {
+      const double t0 = now();
+      f.evaluate(r, &f.tangent());
+      t_asm = std::min(t_asm, now() - t0);
+    }
+    const Eigen::VectorXd b = -r;
+    const int dofs = f.dof_map().num_dofs();
+    std::string cells[3], res[3];
+    for (int k = 0; k < 3; ++k) {
+      char buf[160];
+      const bool direct = k < 2;
+      const double predicted =
+          last_dofs[k] > 0 ? last_time[k] * std::pow(dofs / last_dofs[k], 2.0) : 0.0;
+      if (direct && predicted > o.direct_limit_s) {
+        std::snprintf(buf, sizeof buf, "skipped (predicted %.0f)", predicted);
+        cells[k] = buf;
+        res[k] = "-";
+        continue;
+      }
+      const SolverTiming t = time_solver(lps[k], f.tangent(), b);
+      if (!t.run) {
+        cells[k] = "failed";
+        res[k] = t.note;
+        continue;
+      }
+      if (direct)
+        std::snprintf(buf, sizeof buf, "%.3g (%.3g)", t.repeat, t.first);
+      else
+        std::snprintf(buf, sizeof buf, "%.3g (%.3g) [%d]", t.repeat, t.first, t.its);
+      cells[k] = buf;
+      res[k] = t.note;
+      last_dofs[k] = dofs;
+      last_time[k] = t.repeat;
+    }
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "| %d | %d | %d | %lld | %.3g | %s | %s | %s | %s / %s / %s |\n", n, dofs,
+                  f.num_equations(), static_cast<long long>(f.tangent().nonzeros()), t_asm,
+                  cells[0].c_str(), cells[1].c_str(), cells[2].c_str(), res[0].c_str(),
+                  res[1].c_str(), res[2].c_str());
+    md << line;
+    std::printf("%s", line);
+    std::fflush(stdout);
+  }
+  md << "\n";
+}
+
+// Empty for meshes the gallery does not list.
 const char* gallery(const std::string& e, int n) {
-  const int idx = n == 2 ? 0 : n == 4 ? 1 : n == 8 ? 2 : n == 16 ? 3 : n == 32 ? 4 : 5;
+  const int idx = n == 2    ? 0
+                  : n == 4  ? 1
+                  : n == 8  ? 2
+                  : n == 16 ? 3
+                  : n == 32 ? 4
+                  : n == 64 ? 5
+                            : -1;
+  if (idx < 0) return "";
   static const char* q1[] = {"8.638", "12.07", "13.86", "14.49", "14.67", "14.72"};
   static const char* q2[] = {"14.30", "14.65", "14.71", "14.73", "14.74", "14.74"};
   return e == "Q1" ? q1[idx] : q2[idx];
@@ -194,25 +362,68 @@ const char* gallery(const std::string& e, int n) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out;
-  bool quick = false, kernels = true, cook = true;
+  core::keep_freed_memory_mapped();
+  std::string out, csv;
+  bool quick = false, kernels = true, cook = true, solvers = false;
+  int repeat = 0;  // 0: 3 for N <= 16, else 1
+  std::vector<std::pair<std::string, int>> cases;
+  SolverStudyOptions study;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--out") && i + 1 < argc)
-      out = argv[++i];
-    else if (!std::strcmp(argv[i], "--quick"))
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "bench_structure: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--out") {
+      out = next();
+    } else if (a == "--csv") {
+      csv = next();
+    } else if (a == "--quick") {
       quick = true;
-    else if (!std::strcmp(argv[i], "--kernels-only"))
+    } else if (a == "--kernels-only") {
       cook = false;
-    else if (!std::strcmp(argv[i], "--cooks-only"))
+    } else if (a == "--cooks-only") {
       kernels = false;
+    } else if (a == "--repeat") {
+      repeat = std::atoi(next().c_str());
+    } else if (a == "--case") {
+      const std::string v = next();
+      const auto colon = v.find(':');
+      if (colon == std::string::npos ||
+          (v.substr(0, colon) != "Q1" && v.substr(0, colon) != "Q2")) {
+        std::fprintf(stderr, "bench_structure: --case wants Q1:N or Q2:N, got '%s'\n", v.c_str());
+        return 2;
+      }
+      cases.emplace_back(v.substr(0, colon), std::atoi(v.c_str() + colon + 1));
+      kernels = false;
+    } else if (a == "--solver-study") {
+      solvers = true;
+      kernels = cook = false;
+    } else if (a == "--max-dofs") {
+      study.max_dofs = std::atof(next().c_str());
+    } else if (a == "--direct-limit") {
+      study.direct_limit_s = std::atof(next().c_str());
+    } else {
+      std::fprintf(stderr,
+                   "usage: bench_structure [--out FILE.md] [--csv FILE.csv] [--quick] "
+                   "[--kernels-only] [--cooks-only] [--case Q1:N|Q2:N ...] [--repeat N] "
+                   "[--solver-study [--max-dofs D] [--direct-limit S]]\n");
+      return 2;
+    }
   }
   core::configure_logging(core::ConsoleLevel::quiet);
   std::ostringstream md;
   const char* blas = std::getenv("OPENBLAS_CORETYPE");
+  const char* blas_threads = std::getenv("OPENBLAS_NUM_THREADS");
   md << "# Structure benchmark (bench/bench_structure.cpp)\n\nShared 2-core machine; BLAS as "
         "installed (OpenBLAS through Debian's alternatives when present), OPENBLAS_CORETYPE="
      << (blas ? blas : "(unset)")
-     << ". Kernel/assembly rates: thread CPU time, best of 3; Cook's: wall clock.\n\n";
+     << ", OPENBLAS_NUM_THREADS=" << (blas_threads ? blas_threads : "(unset)")
+     << ". Kernel/assembly rates: thread CPU time, best of 3; Cook's and solver study: wall "
+        "clock.\n\n";
   if (kernels) {
     const KernelData d = kernel_data(quick ? 8 : 16);
     const structure::NeoHooke nh = structure::NeoHooke::from({1.0, 0.3});
@@ -244,30 +455,46 @@ int main(int argc, char** argv) {
     md << "\n";
   }
   if (cook) {
+    if (cases.empty())
+      for (const char* e : {"Q1", "Q2"})
+        for (int n : {2, 4, 8, 16, 32, 64})
+          if (!quick || n <= 16) cases.emplace_back(e, n);
     md << "## Cook's membrane (Neo-Hooke, plane strain, 10 load steps)\n\n"
-       << "u_y at (48, 52) mm against the deal.II code gallery (Pelteret & McBride 2016); t_solve: "
-          "the 10 load steps after setup.\n\n"
+       << "u_y at (48, 52) mm against the deal.II code gallery (Pelteret & McBride 2016); Newton "
+          "to ||R|| < 1e-10 N; t_setup: mesh + field (DOFs, pattern, solver objects); t_solve: "
+          "the 10 load steps.\n\n"
        << "| element | N | DOFs | u_y [mm] | gallery [mm] | diff [mm] | rel. err vs 14.74 | Newton "
-          "its | "
-          "t_solve [s] | t/it [ms] |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    for (const char* e : {"Q1", "Q2"})
-      for (int n : {2, 4, 8, 16, 32, 64}) {
-        if (quick && n > 16) continue;
-        const CooksRow r = cooks(e, n);
-        char buf[256];
-        const char* g = gallery(e, n);
-        std::snprintf(buf, sizeof buf,
-                      "| %s | %d | %d | %.5f | %s | %+.4f | %+.3e | %d | %.4f | %.2f |\n", e, n,
-                      r.dofs, r.uy, g, r.uy - std::atof(g), (r.uy - 14.74) / 14.74, r.its,
-                      r.t_solve, 1e3 * r.t_solve / r.its);
-        md << buf;
-        std::printf("%s", buf);
-        std::fflush(stdout);
+          "its | t_setup [s] | t_solve [s] | t/it [ms] |\n"
+          "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    std::ofstream csv_out;
+    if (!csv.empty()) {
+      csv_out.open(csv);
+      csv_out << "element,N,dofs,newton_its,its_per_step,uy_mm,rel_err_vs_14.74,t_setup_s,"
+                 "t_solve_s\n";
+    }
+    for (const auto& [e, n] : cases) {
+      const CooksRow r = cooks(e, n, repeat > 0 ? repeat : (n <= 16 ? 3 : 1));
+      char buf[256];
+      const char* g = gallery(e, n);
+      char diff[32] = "";
+      if (*g) std::snprintf(diff, sizeof diff, "%+.4f", r.uy - std::atof(g));
+      std::snprintf(buf, sizeof buf,
+                    "| %s | %d | %d | %.5f | %s | %s | %+.3e | %d | %.4f | %.4f | %.2f |\n",
+                    e.c_str(), n, r.dofs, r.uy, g, diff, (r.uy - 14.74) / 14.74, r.its, r.t_setup,
+                    r.t_solve, 1e3 * r.t_solve / r.its);
+      md << buf;
+      std::printf("%s", buf);
+      std::fflush(stdout);
+      if (csv_out) {
+        char line[256];
+        std::snprintf(line, sizeof line, "%s,%d,%d,%d,%s,%.9f,%.6e,%.6f,%.6f\n", e.c_str(), n,
+                      r.dofs, r.its, r.its_per_step.c_str(), r.uy, (r.uy - 14.74) / 14.74,
+                      r.t_setup, r.t_solve);
+        csv_out << line;
       }
-    md << "\nFEniCSx 0.5.2 peer (same machine type, MUMPS, reference BLAS; the project's peer "
-          "baseline run): Q2 8x8 0.070 s, Q1 64x64 1.468 s, Q2 64x64 10.25 s for the 10 load "
-          "steps (40 Newton iterations), same u_y to the printed digits.\n";
+    }
   }
+  if (solvers) solver_study(study, md);
   if (!out.empty()) std::ofstream(out) << md.str();
   return 0;
 }

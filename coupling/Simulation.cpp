@@ -6,12 +6,15 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "core/config/Config.hpp"
 #include "core/io/Checkpoint.hpp"
 #include "core/io/CsvMonitor.hpp"
 #include "core/log/Log.hpp"
 #include "coupling/Scene.hpp"
+#include "spdlog/fmt/fmt.h"
 
 namespace fsci::coupling {
 
@@ -56,6 +59,7 @@ class SceneStepper : public core::TimeStepper {
     row["wall_time"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start_).count();
     monitor_.write_row(step, t_new, row);
+    last_row_ = std::move(row);
     const auto& o = scene_.output;
     const bool last = std::abs(t_new - scene_.time.end) <= 1e-12 * std::max(1.0, std::abs(t_new));
     if (o.write_fields && ((o.every > 0 && step % o.every == 0) || last)) {
@@ -79,6 +83,19 @@ class SceneStepper : public core::TimeStepper {
     checkpoint_step_ = step;
   }
 
+  // The monitor values of the last accepted step, in the column order of the fields, for the
+  // closing summary (so a short run shows its result without opening monitor.csv).
+  std::string last_row_summary(const std::vector<std::string>& columns) const {
+    std::string s;
+    for (const auto& c : columns) {
+      if (c == "iterations" || c == "wall_time") continue;
+      auto it = last_row_.find(c);
+      if (it == last_row_.end()) continue;
+      s += (s.empty() ? "" : ", ") + c + " = " + fmt::format("{:.10g}", it->second);
+    }
+    return s;
+  }
+
   // After a failure: the fields are back at the last accepted state; make sure it is on disk.
   void write_last_good_state() {
     if (last_step_ < 0) return;
@@ -94,6 +111,7 @@ class SceneStepper : public core::TimeStepper {
   std::chrono::steady_clock::time_point step_start_;
   int last_iterations_ = 0, last_step_ = -1, written_step_ = -1, checkpoint_step_ = -1;
   double last_time_ = 0, last_dt_ = 0;
+  std::map<std::string, double> last_row_;
 };
 
 }  // namespace
@@ -178,6 +196,8 @@ int run_simulation(const RunOptions& opt) {
       return 2;
     }
     log->info("done: {} steps, t = {}", result.last_step, result.last_time);
+    if (const std::string m = stepper.last_row_summary(columns); !m.empty())
+      log->info("last step: {} (all steps: {})", m, (out / "monitor.csv").string());
   } catch (const core::InputError& e) {
     log->error("{}", e.what());
     core::flush_logs();

@@ -111,6 +111,9 @@ struct StructureConfig {
   // When prescribed displacements change over a step, start Newton from the linearized
   // response to that change (d_f = -K_ff^-1 K_fc dd_c at the last state) instead of moving
   // only the prescribed nodes, which for large increments inverts the cells next to them.
+  // In statics, a step that changes only loads starts from the linearized response to the
+  // load increment instead, solved with the factorization the last step ended with (saves
+  // one tangent assembly and factorization per step).
   bool tangent_predictor = true;
 };
 

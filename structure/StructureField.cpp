@@ -207,6 +207,7 @@ void StructureField::build_pattern() {
 void StructureField::add_contribution(std::shared_ptr<StructureContribution> c) {
   const bool was_symmetric = symmetric_tangent();
   contributions_.push_back(std::move(c));
+  factor_current_ = false;
   build_pattern();
   if (!cfg_.linear_solver_given && was_symmetric && !symmetric_tangent()) {
     core::LinearSolverParams lp = cfg_.linear;
@@ -247,6 +248,7 @@ void StructureField::initialize_state() {
 }
 
 void StructureField::set_state(const Eigen::VectorXd& d, const Eigen::VectorXd& v) {
+  factor_current_ = false;
   d_ = d;
   v_ = cfg_.dynamic ? v : Eigen::VectorXd::Zero(d.size());
   a_.setZero();
@@ -297,14 +299,43 @@ void StructureField::prepare_step(double t_new, double dt) {
   if (dead_loads_time_dependent_) assemble_dead_loads(t_new, fext_);
   for (const auto& c : contributions_) c->begin_step(state());
   if (cfg_.tangent_predictor && !dirichlet_.empty()) {
-    tangent_predictor();
+    if (!tangent_predictor()) load_predictor();
   } else {
     apply_dirichlet(t_new);
   }
+  factor_current_ = false;
   step_prepared_ = true;
 }
 
-void StructureField::tangent_predictor() {
+void StructureField::load_predictor() {
+  // Statics only, and only when the factorization held by the linear solver is the one of the
+  // last converged step (its final Newton iteration, at the step's end state up to the last
+  // increment): coupling and contributions change the system outside this field's view.
+  if (cfg_.dynamic || !contributions_.empty() || cfg_.interface || !factor_current_) return;
+  const int n = dofs_.num_dofs();
+  if (fext_ == fext_n_ && fcoup_ == fcoup_n_) return;
+  // R(d_n) under the new loads needs no assembly: f(d_n) is the last converged evaluation.
+  Eigen::VectorXd& b = pred_r_;
+  Eigen::VectorXd& x = pred_x_;
+  b.resize(dofs_.num_equations());
+  x.resize(dofs_.num_equations());
+  for (int dof = 0; dof < n; ++dof) {
+    const int eq = dofs_.equation(dof);
+    if (eq >= 0) b[eq] = fext_[dof] + fcoup_[dof] - fstate_n_[dof];
+  }
+  try {
+    newton_->linear_solver().solve(b, x);
+  } catch (const core::LinearSolverError& e) {
+    core::logger("structure")->warn("load predictor skipped: {}", e.what());
+    return;
+  }
+  for (int dof = 0; dof < n; ++dof) {
+    const int eq = dofs_.equation(dof);
+    if (eq >= 0) d_[dof] += x[eq];
+  }
+}
+
+bool StructureField::tangent_predictor() {
   const int n = dofs_.num_dofs();
   pred_dd_.setZero(n);
   bool any = false;
@@ -312,7 +343,7 @@ void StructureField::tangent_predictor() {
     pred_dd_[dd.dof] = (*dd.value)(dd.X.data(), t_new_) - dn_[dd.dof];
     any = any || pred_dd_[dd.dof] != 0.0;
   }
-  if (!any) return;
+  if (!any) return false;
   // Linearize at the step-start state: K_ff dd_f = -K_fc dd_c.
   pred_y_.setZero(n);
   predictor_dd_ = &pred_dd_;
@@ -350,6 +381,7 @@ void StructureField::tangent_predictor() {
     }
   v_ = vn_;
   a_ = an_;
+  return true;
 }
 
 void StructureField::set_interface_forces(const Eigen::Matrix3Xd& forces) {
@@ -400,6 +432,7 @@ core::SolveReport StructureField::solve() {
     d_ = d_start_;
     newton_result_ = newton_->solve(*adapter_, K_);
   }
+  factor_current_ = newton_result_.converged;
   core::SolveReport rep;
   rep.converged = newton_result_.converged;
   rep.iterations = newton_result_.iterations;
@@ -429,6 +462,7 @@ void StructureField::commit_step() {
 }
 
 void StructureField::reject_step() {
+  factor_current_ = false;
   d_ = dn_;
   v_ = vn_;
   a_ = an_;

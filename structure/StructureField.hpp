@@ -7,6 +7,8 @@
 //
 // Calling order per time (or load) step, as core::Field prescribes:
 //   prepare_step(t_new, dt)              boundary values and dead loads at t_new, predictor
+//                                        (prescribed-value increments: tangent predictor;
+//                                        statics with load increments only: load predictor)
 //   solve_step(input, output)            input.forces on the interface nodes (may be empty);
 //                                        Newton; output = interface positions and velocities
 //   commit_step() | reject_step()
@@ -162,6 +164,8 @@ class StructureField final : public core::Field {
   const Eigen::VectorXd* predictor_dd_ = nullptr;
   Eigen::VectorXd* predictor_y_ = nullptr;
   Eigen::VectorXd pred_dd_, pred_y_, pred_r_, pred_x_, d_start_;
+  // The linear solver holds the factorization of the last converged solve() (load predictor).
+  bool factor_current_ = false;
 
   // setup (StructureField.cpp)
   void build_mesh_and_dofs();
@@ -170,7 +174,11 @@ class StructureField final : public core::Field {
   void build_pattern();
   void initialize_state();
   void apply_dirichlet(double t);
-  void tangent_predictor();
+  // Returns false when no prescribed value changes over the step (nothing done).
+  bool tangent_predictor();
+  // Statics with changed loads: d = d_n + K^-1 (f_ext + f_Gamma - f(d_n)) with the factorization
+  // of the last converged step's final Newton iteration (no assembly, no factorization).
+  void load_predictor();
   // assembly (StructureAssembly.cpp)
   void assemble_state_forces(Eigen::VectorXd& f, core::SparseMatrix* K, double k_scale);
   void assemble_dead_loads(double t, Eigen::VectorXd& f) const;

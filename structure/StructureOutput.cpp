@@ -194,6 +194,7 @@ void StructureField::load(const core::Checkpoint& cp) {
   fstate_ = fstate_n_;
   fext_ = fext_n_;
   fcoup_ = fcoup_n_;
+  factor_current_ = false;  // the solver's factorization belongs to the state before the load
   step_prepared_ = false;
 }
 

@@ -56,9 +56,8 @@ NewtonParams parse_newton(const FieldContext& ctx, const std::string& field,
     p.abs_increment = n.get_number("increment_tolerance", p.abs_increment, Range::non_negative());
     p.require_increment = p.abs_increment > 0;
     p.damping = n.get_number("damping", p.damping, Range::open_closed(0.0, 1.0));
-    const std::string ls =
-        n.get_word("line_search", {"none", "backtracking"},
-                   p.line_search == LineSearch::none ? "none" : "backtracking");
+    const std::string ls = n.get_word("line_search", {"none", "backtracking"},
+                                      p.line_search == LineSearch::none ? "none" : "backtracking");
     p.line_search = ls == "none" ? LineSearch::none : LineSearch::backtracking;
     p.reuse_jacobian = n.get_bool("reuse_jacobian", p.reuse_jacobian);
   }

@@ -2,8 +2,8 @@
 // Parsing of the `solver:` section shared by all fields:
 //
 //   solver:
-//     linear: {type: umfpack}          # umfpack | cholmod | klu | sparse-lu | bicgstab | gmres | cg
-//     newton: {max_iterations: 20, residual_tolerance: 1e-10, relative_tolerance: 1e-10,
+//     linear: {type: umfpack}          # umfpack | cholmod | klu | sparse-lu | bicgstab | gmres |
+//     cg newton: {max_iterations: 20, residual_tolerance: 1e-10, relative_tolerance: 1e-10,
 //              increment_tolerance: 0, line_search: none, damping: 1.0}
 //     structure: {linear: {type: cholmod}}   # per-field overrides (same keys)
 //     fluid: {newton: {max_iterations: 15}}

@@ -12,6 +12,9 @@
 #include <string_view>
 
 namespace fsci::core {
+// Not clang-formatted: the enums, tables and switches below are laid out by hand, one line per
+// cell family, so the families read side by side.
+// clang-format off
 
 enum class CellType : int {
   point1,
@@ -119,4 +122,5 @@ double cell_reference_volume(CellType t);                // 2 (line), 1/2 (tri),
 int gmsh_element_type(CellType t);
 bool cell_type_from_gmsh(int gmsh_type, CellType& out);
 
+// clang-format on
 }  // namespace fsci::core

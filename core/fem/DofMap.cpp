@@ -28,8 +28,7 @@ void DofMap::distribute(const Mesh& mesh) {
   int next = 0;
   for (int n = 0; n < num_nodes_; ++n) {
     for (size_t f = 0; f < nf; ++f) {
-      const bool carries =
-          fields_[f].nodes == NodeSubset::all ? used[n] != 0 : vertex[n] != 0;
+      const bool carries = fields_[f].nodes == NodeSubset::all ? used[n] != 0 : vertex[n] != 0;
       if (!carries) continue;
       first_[n * nf + f] = next;
       next += fields_[f].components;
@@ -40,7 +39,9 @@ void DofMap::distribute(const Mesh& mesh) {
   number_equations();
 }
 
-void DofMap::unconstrain_all() { std::fill(constrained_.begin(), constrained_.end(), 0); }
+void DofMap::unconstrain_all() {
+  std::fill(constrained_.begin(), constrained_.end(), 0);
+}
 
 void DofMap::number_equations() {
   equation_.assign(num_dofs_, -1);
@@ -61,7 +62,9 @@ int DofMap::cell_field_offset(CellType type, int field) const {
   return off;
 }
 
-int DofMap::cell_num_dofs(CellType type) const { return cell_field_offset(type, num_fields()); }
+int DofMap::cell_num_dofs(CellType type) const {
+  return cell_field_offset(type, num_fields());
+}
 
 int DofMap::cell_dofs(std::span<const int> cell_nodes, CellType type, int* out) const {
   int k = 0;

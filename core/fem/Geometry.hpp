@@ -27,8 +27,7 @@ inline void compute_jacobian(int n, const double* X, const double* dN, PointGeom
 
 // Physical gradients: dNdx[a*D+i] = sum_j dN[a*D+j] * Jinv(j,i).
 template <int D>
-inline void physical_gradients(int n, const double* dN, const PointGeometry<D>& g,
-                               double* dNdx) {
+inline void physical_gradients(int n, const double* dN, const PointGeometry<D>& g, double* dNdx) {
   for (int a = 0; a < n; ++a)
     for (int i = 0; i < D; ++i) {
       double s = 0;

@@ -13,8 +13,8 @@ namespace fsci::core {
 
 struct QuadratureRule {
   Shape shape = Shape::point;
-  int dim = 0;     // reference dimension
-  int degree = 0;  // exactness degree (see above)
+  int dim = 0;                  // reference dimension
+  int degree = 0;               // exactness degree (see above)
   std::vector<double> points;   // dim coordinates per point, point-major
   std::vector<double> weights;  // sum = reference volume
   int size() const { return static_cast<int>(weights.size()); }

@@ -11,8 +11,8 @@ namespace fsci::core {
 
 struct FieldContext {
   int dimension = 2;
-  std::string config_dir;             // directory of the scene file ("" = cwd)
-  std::optional<ConfigNode> solver;   // top-level `solver:` section, if present
+  std::string config_dir;            // directory of the scene file ("" = cwd)
+  std::optional<ConfigNode> solver;  // top-level `solver:` section, if present
   double t_start = 0.0, t_end = 1.0, dt = 1.0;
 };
 

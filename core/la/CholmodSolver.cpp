@@ -50,7 +50,15 @@ struct CholmodSolver::Impl {
 
   Impl() {
     cholmod_l_start(&common);
-    common.supernodal = CHOLMOD_SUPERNODAL;
+    // Supernodal only where the fronts are large enough (flops / nnz(L) >= 120, e.g. 3D
+    // meshes above ~1500 DOFs). Debian's CHOLMOD opens OpenMP regions with a hard-coded 4
+    // threads (CHOLMOD_OMP_NUM_THREADS) in every supernode, which on 2 shared cores costs more
+    // in futex wake-ups than BLAS-3 saves on 2D meshes up to ~1e4 DOFs. Measured with
+    // bench_structure: Cook's Q1 64x64 (8320 equations, fl/lnz = 93) 29 ms per Newton
+    // iteration simplicial against 42 ms supernodal; hex8 box with 3528 equations
+    // (fl/lnz = 250) 0.11 s per factorization simplicial against 0.07 s supernodal.
+    common.supernodal = CHOLMOD_AUTO;
+    common.supernodal_switch = 120;
     common.print = 0;  // failures are reported by exceptions, not printed
   }
   ~Impl() {
@@ -121,6 +129,18 @@ void CholmodSolver::factorize(const SparseMatrix& A) {
     throw LinearSolverError("CHOLMOD factorization: matrix not positive definite (pivot " +
                             std::to_string(impl_->L->minor) + " of " + std::to_string(n_) +
                             " in elimination order is not positive)");
+  }
+  const cholmod_factor* L = impl_->L;
+  if (!L->is_super && !L->is_ll) {
+    // Simplicial LDL' succeeds on indefinite matrices (it stops only at a zero pivot); keep
+    // the positive-definiteness contract of the supernodal LL' by checking D.
+    const auto* Lp = static_cast<const std::int64_t*>(L->p);
+    const auto* Lx = static_cast<const double*>(L->x);
+    for (std::int64_t j = 0; j < n_; ++j)
+      if (!(Lx[Lp[j]] > 0.0))
+        throw LinearSolverError("CHOLMOD factorization: matrix not positive definite (pivot " +
+                                std::to_string(j) + " of " + std::to_string(n_) +
+                                " in elimination order is not positive)");
   }
   factorized_ = true;
   ++stats_.numeric_count;

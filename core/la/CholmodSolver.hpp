@@ -1,8 +1,9 @@
 #pragma once
-// Supernodal sparse Cholesky for symmetric positive definite matrices through CHOLMOD's 64-bit
-// interface (cholmod_l_*). For SPD systems (structure, condensed contact) it needs ~8x fewer
-// flops and ~5x less memory than UMFPACK; with an optimized BLAS (OpenBLAS) it is 2-10x faster
-// than with Debian's reference BLAS.
+// Sparse Cholesky for symmetric positive definite matrices through CHOLMOD's 64-bit interface
+// (cholmod_l_*): supernodal LL' for large fronts, simplicial LDL' (D checked > 0) for small
+// ones (CholmodSolver.cpp says where the switch is and why). For SPD systems (structure,
+// condensed contact) it needs ~8x fewer flops and ~5x less memory than UMFPACK; with an
+// optimized BLAS (OpenBLAS) the supernodal path is 2-10x faster than with the reference BLAS.
 //
 // Only one triangle is read: the lower one when the pattern has entries below the diagonal
 // (stype = -1, the upper entries of a fully stored matrix are ignored, its values are assumed

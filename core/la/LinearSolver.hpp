@@ -33,10 +33,10 @@ class LinearSolverError : public std::runtime_error {
 };
 
 struct LinearSolverStats {
-  int symbolic_count = 0;     // symbolic analyses done
-  int numeric_count = 0;      // numeric factorizations (or preconditioner builds)
-  int last_iterations = 0;    // iterative solvers
-  double last_residual = 0;   // iterative solvers: relative residual reached
+  int symbolic_count = 0;    // symbolic analyses done
+  int numeric_count = 0;     // numeric factorizations (or preconditioner builds)
+  int last_iterations = 0;   // iterative solvers
+  double last_residual = 0;  // iterative solvers: relative residual reached
 };
 
 class LinearSolver {

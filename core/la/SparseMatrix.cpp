@@ -39,7 +39,9 @@ void SparseMatrix::set_pattern(const SparseMatrixType& src) {
   pattern_id_ = next_pattern_id();
 }
 
-void SparseMatrix::set_zero() { std::fill(A_.valuePtr(), A_.valuePtr() + A_.nonZeros(), 0.0); }
+void SparseMatrix::set_zero() {
+  std::fill(A_.valuePtr(), A_.valuePtr() + A_.nonZeros(), 0.0);
+}
 
 int64_t SparseMatrix::find(int r, int c) const {
   const int* outer = A_.outerIndexPtr();

@@ -46,8 +46,12 @@ const std::vector<int>* Mesh::find_node_set(const std::string& name) const {
   return it == node_sets.end() ? nullptr : &it->second;
 }
 
-std::string Mesh::face_set_names() const { return join_keys(face_sets); }
-std::string Mesh::node_set_names() const { return join_keys(node_sets); }
+std::string Mesh::face_set_names() const {
+  return join_keys(face_sets);
+}
+std::string Mesh::node_set_names() const {
+  return join_keys(node_sets);
+}
 std::string Mesh::block_names() const {
   std::string s;
   for (const auto& b : blocks) {

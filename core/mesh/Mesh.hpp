@@ -35,11 +35,11 @@ struct CellBlock {
 
 class Mesh {
  public:
-  int dim = 0;                  // spatial dimension (2 or 3)
-  std::vector<double> coords;   // 3 per node
-  std::vector<CellBlock> blocks;                     // volume cells
-  std::map<std::string, CellBlock> face_sets;        // named facets (boundaries, interfaces)
-  std::map<std::string, std::vector<int>> node_sets; // named nodes (sorted, unique)
+  int dim = 0;                                        // spatial dimension (2 or 3)
+  std::vector<double> coords;                         // 3 per node
+  std::vector<CellBlock> blocks;                      // volume cells
+  std::map<std::string, CellBlock> face_sets;         // named facets (boundaries, interfaces)
+  std::map<std::string, std::vector<int>> node_sets;  // named nodes (sorted, unique)
 
   int num_nodes() const { return static_cast<int>(coords.size() / 3); }
   int num_cells() const;  // over all blocks

@@ -66,8 +66,7 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       auto gr = n.get_numbers("grading", {1.0, 1.0}, 2, Range::positive());
       if (hi[0] <= lo[0] || hi[1] <= lo[1]) n.error("upper", "upper corner must exceed lower");
       mesh = make_rectangle(lo[0], lo[1], hi[0], hi[1], static_cast<int>(c[0]),
-                            static_cast<int>(c[1]), parse_cell_type(n, "element", 2), gr[0],
-                            gr[1]);
+                            static_cast<int>(c[1]), parse_cell_type(n, "element", 2), gr[0], gr[1]);
     } else if (g == "box") {
       auto lo = n.get_numbers("lower", {0.0, 0.0, 0.0}, 3);
       auto hi = n.get_numbers("upper", {1.0, 1.0, 1.0}, 3);
@@ -94,7 +93,8 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       p.rotation = n.get_number("rotation_degrees", 0.0) * std::numbers::pi / 180.0;
       p.type = parse_cell_type(n, "element", 2, p.type);
       if (2 * p.thickness >= p.side) n.error("thickness", "wall thickness must be < side / 2");
-      if (2 * p.corner_radius > p.side) n.error("corner_radius", "corner radius must be <= side / 2");
+      if (2 * p.corner_radius > p.side)
+        n.error("corner_radius", "corner radius must be <= side / 2");
       mesh = make_hollow_square(p);
     } else if (g == "torus") {
       TorusParams p;
@@ -104,7 +104,8 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       if (p.minor_radius >= p.major_radius)
         n.error("minor_radius", "tube radius must be smaller than the major radius");
       p.cells_around = n.get_int("cells_around", p.cells_around, Range::closed(3, 1e5));
-      p.cells_around_tube = n.get_int("cells_around_tube", p.cells_around_tube, Range::closed(4, 1e5));
+      p.cells_around_tube =
+          n.get_int("cells_around_tube", p.cells_around_tube, Range::closed(4, 1e5));
       if (p.cells_around_tube % 4 != 0)
         n.error("cells_around_tube", "must be a multiple of 4 (the tube section is an O-grid)");
       p.cells_radial = n.get_int("cells_radial", p.cells_radial, Range::closed(1, 1e5));
@@ -131,8 +132,8 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
   }
   auto bad = find_inverted_cells(mesh, 5);
   if (!bad.empty()) {
-    std::string s = "mesh has " + std::to_string(bad.size()) +
-                    (bad.size() >= 5 ? "+" : "") + " inverted or degenerate cell(s): ";
+    std::string s = "mesh has " + std::to_string(bad.size()) + (bad.size() >= 5 ? "+" : "") +
+                    " inverted or degenerate cell(s): ";
     for (const auto& b : bad)
       s += "block '" + mesh.blocks[b.block].name + "' cell " + std::to_string(b.cell) +
            " (min det J = " + std::to_string(b.min_detJ) + ") ";

@@ -42,8 +42,8 @@ NewtonResult NewtonSolver::solve(NewtonSystem& system, SparseMatrix& J) {
       inc_ok = (p.abs_increment > 0 && dn <= p.abs_increment) ||
                (p.rel_increment > 0 && dn <= p.rel_increment);
     }
-    const bool res_ok = rn <= p.abs_residual || (k > 0 && rn <= p.rel_residual * r0) ||
-                        (k == 0 && rn == 0.0);
+    const bool res_ok =
+        rn <= p.abs_residual || (k > 0 && rn <= p.rel_residual * r0) || (k == 0 && rn == 0.0);
     double order = res.observed_order();
     if (k == 0)
       log->debug("iteration {:2d}: |r| = {:.3e}", k, rn);
@@ -51,8 +51,7 @@ NewtonResult NewtonSolver::solve(NewtonSystem& system, SparseMatrix& J) {
       log->debug("iteration {:2d}: |r| = {:.3e}  |dx| = {:.3e}  order {:.2f}", k, rn,
                  res.increment_norms.back(), order);
     else
-      log->debug("iteration {:2d}: |r| = {:.3e}  |dx| = {:.3e}", k, rn,
-                 res.increment_norms.back());
+      log->debug("iteration {:2d}: |r| = {:.3e}  |dx| = {:.3e}", k, rn, res.increment_norms.back());
     if (res_ok && inc_ok && (k == 0 || !system.after_iteration(k))) {
       res.converged = true;
       res.iterations = k;
@@ -61,8 +60,8 @@ NewtonResult NewtonSolver::solve(NewtonSystem& system, SparseMatrix& J) {
     if (k >= p.max_iterations) {
       res.iterations = k;
       res.failure = "no convergence in " + std::to_string(p.max_iterations) +
-                    " iterations (|r| = " + std::to_string(rn) +
-                    ", |r0| = " + std::to_string(r0) + ")";
+                    " iterations (|r| = " + std::to_string(rn) + ", |r0| = " + std::to_string(r0) +
+                    ")";
       log->warn("{}", res.failure);
       return res;
     }

@@ -38,10 +38,10 @@ struct NewtonParams {
   int max_iterations = 25;
   double abs_residual = 1e-10;
   double rel_residual = 1e-10;
-  double abs_increment = 0.0;   // 0 = not used
+  double abs_increment = 0.0;  // 0 = not used
   double rel_increment = 0.0;
   bool require_increment = false;
-  double damping = 1.0;         // fixed step length (1 = full Newton)
+  double damping = 1.0;  // fixed step length (1 = full Newton)
   LineSearch line_search = LineSearch::none;
   int max_line_search_steps = 8;
   double divergence_factor = 1e8;  // ||r|| > factor * ||r0|| -> diverged

@@ -51,8 +51,8 @@ TimeLoopResult run_time_loop(const TimeLoopParams& p, TimeStepper& stepper, int 
       ++consecutive_cuts;
       ++res.cutbacks;
       dt = h_new;
-      log->warn("step {} at t = {:.6g} failed ({}); cutting dt to {:.4g}", step + 1, t,
-                out.failure, dt);
+      log->warn("step {} at t = {:.6g} failed ({}); cutting dt to {:.4g}", step + 1, t, out.failure,
+                dt);
       continue;
     }
     ++step;

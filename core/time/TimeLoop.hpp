@@ -19,8 +19,8 @@ struct TimeLoopParams {
 
 struct StepOutcome {
   bool converged = false;
-  int iterations = 0;       // for the progress line (Newton or coupling iterations)
-  std::string failure;      // why, when not converged
+  int iterations = 0;   // for the progress line (Newton or coupling iterations)
+  std::string failure;  // why, when not converged
 };
 
 class TimeStepper {
@@ -36,16 +36,15 @@ class TimeStepper {
 
 struct TimeLoopResult {
   bool completed = false;
-  int last_step = 0;      // last accepted step
-  double last_time = 0;   // time of the last accepted step
+  int last_step = 0;     // last accepted step
+  double last_time = 0;  // time of the last accepted step
   int cutbacks = 0;
-  std::string failure;    // where and why it stopped
+  std::string failure;  // where and why it stopped
 };
 
 // Runs from (first_step - 1, t_start) to params.end. For a restart pass the checkpoint's step
 // and time (and its dt as params.dt if the run had cut back).
-TimeLoopResult run_time_loop(const TimeLoopParams& params, TimeStepper& stepper,
-                             int steps_done = 0, double t_start = 0.0,
-                             const std::string& log_name = "core.time");
+TimeLoopResult run_time_loop(const TimeLoopParams& params, TimeStepper& stepper, int steps_done = 0,
+                             double t_start = 0.0, const std::string& log_name = "core.time");
 
 }  // namespace fsci::core

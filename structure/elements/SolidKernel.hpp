@@ -59,7 +59,8 @@ struct CellDims {
 };
 
 // Reference-configuration gradients of the shape functions at point q and the Jacobian
-// determinant of the isoparametric map.
+// determinant of the isoparametric map. The small products in this file are coefficient-based
+// (lazyProduct): above 20 summed dimensions Eigen would send them through its blocked GEMM.
 template <core::CellType T>
 inline double reference_gradients(const core::Tabulation& tab, int q,
                                   const typename CellDims<T>::NodeMat& X,
@@ -67,8 +68,9 @@ inline double reference_gradients(const core::Tabulation& tab, int q,
   using NodeMat = typename CellDims<T>::NodeMat;
   constexpr int D = CellDims<T>::D;
   const Eigen::Map<const NodeMat> dN(tab.gradients(q));
-  const Tensor2<D> Jac = X.transpose() * dN;  // dX_i/dxi_j
-  G.noalias() = dN * Jac.inverse();
+  const Tensor2<D> Jac = X.transpose().lazyProduct(dN);  // dX_i/dxi_j
+  const Tensor2<D> Jinv = Jac.inverse();
+  G.noalias() = dN.lazyProduct(Jinv);
   return Jac.determinant();
 }
 
@@ -97,7 +99,7 @@ struct SolidKernel {
   // Deformation gradient at a point with reference gradients G; for linear laws the same
   // I + Grad u (the law takes its symmetric part).
   static Tensor deformation_gradient(const NodeMat& U, const NodeMat& G) {
-    return Tensor::Identity() + U.transpose() * G;
+    return Tensor::Identity() + U.transpose().lazyProduct(G);
   }
 
   // Centroid data of F-bar: det F_0 and h0_b = F_0^-T Grad_0 N_b (rows).
@@ -184,7 +186,7 @@ struct SolidKernel {
         m.template stress<D>(Fm, S);
         P = linear ? S : Tensor(Fm * S);
         if constexpr (Tech == Technology::fbar && !linear) P *= std::pow(s, 1 - D);
-        R.noalias() += w * G * P.transpose();
+        R.noalias() += w * G.lazyProduct(P.transpose());
         continue;
       }
       m.template stress_and_tangent<D>(Fm, S, C);
@@ -197,7 +199,7 @@ struct SolidKernel {
         A = first_elasticity<D>(Fm, S, C);
       }
       if constexpr (Tech == Technology::standard) {
-        R.noalias() += w * G * P.transpose();
+        R.noalias() += w * G.lazyProduct(P.transpose());
         add_stiffness<true>(A, G, w, Kb);
       } else {
         // Q and h as in the header; P_e = s^(1-D) P(F_bar).
@@ -256,7 +258,10 @@ struct SolidKernel {
     for (int i = 0; i < D; ++i)
       for (int k = symmetric ? i : 0; k < D; ++k) {
         const Eigen::Matrix<double, NN, D> GA = Gw * A.template block<D, D>(i * D, k * D);
-        Kb.template block<NN, NN>(i * NN, k * NN).noalias() += GA * Gt;
+        // Coefficient-based product: with NN + NN + D >= 20 (quad9, hex20, hex27) Eigen would
+        // route this tiny rank-D update through its blocked GEMM (packing, dynamic loops),
+        // which took half of the quad9 assembly time.
+        Kb.template block<NN, NN>(i * NN, k * NN).noalias() += GA.lazyProduct(Gt);
       }
   }
 

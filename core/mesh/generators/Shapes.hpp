@@ -25,8 +25,8 @@ struct HollowSquareParams {
   double thickness = 0.1;      // wall thickness
   double corner_radius = 0.2;  // outer corner radius (inner = max(0, radius - thickness))
   int cells_through_thickness = 2;
-  int cells_along_side = 8;    // per straight side; corners get proportionally many
-  double rotation = 0.0;       // radians, about the center
+  int cells_along_side = 8;  // per straight side; corners get proportionally many
+  double rotation = 0.0;     // radians, about the center
   CellType type = CellType::quad4;
 };
 Mesh make_hollow_square(const HollowSquareParams& p);
@@ -34,9 +34,9 @@ Mesh make_hollow_square(const HollowSquareParams& p);
 struct TorusParams {
   std::array<double, 3> center = {0.0, 0.0, 0.0};
   double major_radius = 1.0, minor_radius = 0.25;
-  int cells_around = 24;        // along the major circle
-  int cells_around_tube = 12;   // along the tube circle (multiple of 4)
-  int cells_radial = 2;         // from tube centre-core to surface
+  int cells_around = 24;       // along the major circle
+  int cells_around_tube = 12;  // along the tube circle (multiple of 4)
+  int cells_radial = 2;        // from tube centre-core to surface
   std::array<double, 3> rotation_axis = {1.0, 0.0, 0.0};
   double rotation_angle = 0.0;  // radians, about the axis through the center
   CellType type = CellType::hex8;
@@ -44,7 +44,7 @@ struct TorusParams {
 Mesh make_torus(const TorusParams& p);
 
 struct DfgChannelParams {
-  int level = 0;                // refinement level: cells double per direction with each level
+  int level = 0;  // refinement level: cells double per direction with each level
   // Meshes between or below the levels: cells per quarter of the cylinder and radial cells of
   // the O-grid (0 = 10 * 2^level and 6 * 2^level). All Cartesian cell counts scale with
   // cells_per_quarter / 10 like they do with 2^level.
