@@ -31,11 +31,11 @@ import argparse
 import csv
 import datetime
 import os
-import platform
 import shutil
-import subprocess
 import sys
 import tempfile
+
+from sidebyside import cpu_model, load_average, merge_min, run
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_PEER = "/work/shared/peers/cooks_membrane.py"
@@ -50,30 +50,10 @@ PEER_Q1_N = Q1_N
 REFERENCE_CONFIGS = [("Q2", 8, 0.0018), ("Q2", 16, 0.0006), ("Q1", 64, 0.0014)]
 
 
-def load_average():
-    with open("/proc/loadavg") as f:
-        return " ".join(f.read().split()[:3])
 
 
-def cpu_model():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
-def run(cmd, env, log):
-    log.append(f"$ {' '.join(cmd)}   [load before: {load_average()}]")
-    p = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    log.append(f"  exit {p.returncode}, load after: {load_average()}")
-    if p.returncode != 0:
-        sys.stderr.write(p.stdout)
-        sys.exit(f"command failed: {' '.join(cmd)}")
-    return p.stdout
 
 
 def run_fsci(bench, env, tmp, log):
@@ -111,14 +91,6 @@ def run_peer(peer, env, tmp, degree, ns, log):
     return out
 
 
-def merge_min(acc, new):
-    """Keep the minimum of every time over rounds (the accuracy figures are identical)."""
-    for k, v in new.items():
-        if k not in acc:
-            acc[k] = dict(v)
-        else:
-            for t in ("t_setup", "t_solve"):
-                acc[k][t] = min(acc[k][t], v[t])
 
 
 def fastest_reaching(rows, level, key):
