@@ -1,7 +1,7 @@
 // StructureField element loops: state-dependent forces and tangent (internal forces, follower
-// pressure, contributions), dead loads, the mass matrix and the strain energy. The material
-// and the cell type are resolved once per block (std::visit, dispatch_volume_cell); the
-// kernels are then inlined in core::assemble's element loop.
+// pressure, contributions), dead loads, the mass matrix, and the post-processing loops (strain
+// energy, cell stress). The material and the cell type are resolved once per block (std::visit,
+// dispatch_volume_cell); the kernels are then inlined in the element loops.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -206,36 +206,47 @@ void StructureField::assemble_mass() {
   }
 }
 
-double StructureField::assemble_strain_energy() const {
-  double e = 0;
-  std::vector<int> gd;
-  for (const Block& b : blocks_) {
-    const core::CellBlock& cells = mesh_.blocks[b.mesh_block];
-    std::visit(
-        [&](const auto& mat) {
-          using Mat = std::decay_t<decltype(mat)>;
-          dispatch_volume_cell(b.type, [&]<core::CellType T>() {
-            with_technology<T, Mat>(b.tech, [&]<class Kernel>() {
-              constexpr int ND = Kernel::ND;
-              const core::Tabulation* ctab = b.tech == Technology::fbar ? &b.centroid : nullptr;
-              gd.resize(ND);
-              for (int c = 0; c < cells.num_cells(); ++c) {
-                dofs_.cell_dofs(cells.cell(c), T, gd.data());
-                double u[ND];
-                for (int i = 0; i < ND; ++i) u[i] = gd[i] >= 0 ? d_[gd[i]] : 0.0;
-                e += Kernel::strain_energy(mat, b.tab, ctab,
-                                           b.X.data() + static_cast<size_t>(c) * ND, u);
-              }
-            });
+namespace {
+
+// Post-processing loop over the cells of one block at the displacement d: resolves material,
+// cell type and technology once, then calls
+//   f.template operator()<Kernel>(mat, centroid_tab_or_null, X_cell, u_cell, cell)
+// for every cell (u gathered, prescribed-free DOFs without equation read as 0).
+template <class BlockT, class F>
+void for_each_cell_state(const BlockT& b, const core::CellBlock& cells, const core::DofMap& dofs,
+                         const Eigen::VectorXd& d, F&& f) {
+  std::visit(
+      [&](const auto& mat) {
+        using Mat = std::decay_t<decltype(mat)>;
+        dispatch_volume_cell(b.type, [&]<core::CellType T>() {
+          with_technology<T, Mat>(b.tech, [&]<class Kernel>() {
+            constexpr int ND = Kernel::ND;
+            const core::Tabulation* ctab = b.tech == Technology::fbar ? &b.centroid : nullptr;
+            int gd[ND];
+            double u[ND];
+            for (int c = 0; c < cells.num_cells(); ++c) {
+              dofs.cell_dofs(cells.cell(c), T, gd);
+              for (int i = 0; i < ND; ++i) u[i] = gd[i] >= 0 ? d[gd[i]] : 0.0;
+              f.template operator()<Kernel>(mat, ctab, b.X.data() + static_cast<size_t>(c) * ND, u,
+                                            c);
+            }
           });
-        },
-        b.material);
-  }
-  return e;
+        });
+      },
+      b.material);
 }
 
+}  // namespace
+
 double StructureField::strain_energy() const {
-  return assemble_strain_energy();
+  double e = 0;
+  for (const Block& b : blocks_)
+    for_each_cell_state(b, mesh_.blocks[b.mesh_block], dofs_, d_,
+                        [&]<class Kernel>(const auto& mat, const core::Tabulation* ctab,
+                                          const double* X, const double* u, int) {
+                          e += Kernel::strain_energy(mat, b.tab, ctab, X, u);
+                        });
+  return e;
 }
 
 double StructureField::kinetic_energy() const {
@@ -246,34 +257,20 @@ void StructureField::cell_stress(std::vector<double>& sigma, std::vector<double>
   sigma.assign(static_cast<size_t>(mesh_.num_cells()) * 9, 0.0);
   vm.assign(static_cast<size_t>(mesh_.num_cells()), 0.0);
   size_t first = 0;
-  std::vector<int> gd;
   for (const Block& b : blocks_) {
     const core::CellBlock& cells = mesh_.blocks[b.mesh_block];
-    std::visit(
-        [&](const auto& mat) {
-          using Mat = std::decay_t<decltype(mat)>;
-          dispatch_volume_cell(b.type, [&]<core::CellType T>() {
-            with_technology<T, Mat>(b.tech, [&]<class Kernel>() {
-              constexpr int ND = Kernel::ND;
-              const core::Tabulation* ctab = b.tech == Technology::fbar ? &b.centroid : nullptr;
-              gd.resize(ND);
-              for (int c = 0; c < cells.num_cells(); ++c) {
-                dofs_.cell_dofs(cells.cell(c), T, gd.data());
-                double u[ND];
-                for (int i = 0; i < ND; ++i) u[i] = gd[i] >= 0 ? d_[gd[i]] : 0.0;
-                Eigen::Matrix3d s;
-                double v = 0;
-                const double vol = Kernel::integrated_cauchy_stress(
-                    mat, b.tab, ctab, b.X.data() + static_cast<size_t>(c) * ND, u, s, v);
-                const size_t k = first + static_cast<size_t>(c);
-                for (int i = 0; i < 3; ++i)
-                  for (int j = 0; j < 3; ++j) sigma[k * 9 + i * 3 + j] = s(i, j) / vol;
-                vm[k] = v / vol;
-              }
-            });
-          });
-        },
-        b.material);
+    for_each_cell_state(b, cells, dofs_, d_,
+                        [&]<class Kernel>(const auto& mat, const core::Tabulation* ctab,
+                                          const double* X, const double* u, int c) {
+                          Eigen::Matrix3d st;
+                          double v = 0;
+                          const double vol =
+                              Kernel::integrated_cauchy_stress(mat, b.tab, ctab, X, u, st, v);
+                          const size_t k = first + static_cast<size_t>(c);
+                          for (int i = 0; i < 3; ++i)
+                            for (int j = 0; j < 3; ++j) sigma[k * 9 + i * 3 + j] = st(i, j) / vol;
+                          vm[k] = v / vol;
+                        });
     first += static_cast<size_t>(cells.num_cells());
   }
 }

@@ -183,7 +183,6 @@ class StructureField final : public core::Field {
   void assemble_state_forces(Eigen::VectorXd& f, core::SparseMatrix* K, double k_scale);
   void assemble_dead_loads(double t, Eigen::VectorXd& f) const;
   void assemble_mass();
-  double assemble_strain_energy() const;
   void consistent_acceleration();
   StructureState state() const;
 };
