@@ -1,8 +1,10 @@
 #include "coupling/Scene.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/config/SolverConfig.hpp"
+#include "spdlog/fmt/fmt.h"
 
 namespace fsci::coupling {
 
@@ -14,21 +16,42 @@ std::vector<std::string> kind_names() {
   return n;
 }
 
+// At most this many steps, given as `steps` or implied by `dt`: a run of more does not end.
+constexpr double kMaxSteps = 1e9;
+
 core::TimeLoopParams parse_time(const core::ConfigNode& t) {
   core::TimeLoopParams p;
   p.start = t.get_number("start", 0.0);
   p.end = t.get_number("end");
-  if (p.end <= p.start) t.error("end", "time.end must be greater than time.start");
-  const bool has_dt = t.has("dt"), has_steps = t.has("steps");
-  if (has_dt == has_steps) t.error("give exactly one of 'dt' and 'steps' (number of steps)");
-  if (has_dt) {
+  if (p.end <= p.start) t.error_for({"end", "start"}, "time.end must be greater than time.start");
+  const double span = p.end - p.start;
+  if (!std::isfinite(span))
+    t.error_for({"end", "start"}, "time.end - time.start overflows; give a smaller time span");
+  const std::string step_key = t.one_of({"dt", "steps"}, true, " (number of steps)");
+  if (step_key == "dt") {
     p.dt = t.get_number("dt", core::Range::positive());
+    if (const double n = span / p.dt; n > kMaxSteps)
+      t.error_for({"dt", "end", "start"},
+                  fmt::format("dt = {:.6g} gives {} steps over [{:.6g}, {:.6g}]; at most 1e9 steps "
+                              "are allowed (give a larger dt or a shorter time span)",
+                              p.dt, std::isfinite(n) ? fmt::format("{:.3g}", n) : "over 1e308",
+                              p.start, p.end));
   } else {
-    p.dt = (p.end - p.start) / t.get_int("steps", core::Range::closed(1, 1e9));
+    p.dt = span / t.get_int("steps", core::Range::closed(1, kMaxSteps));
   }
+  // Below this the time values cannot tell one step from the next.
+  const double resolution = 1e-12 * std::max(std::abs(p.start), std::abs(p.end));
+  if (p.dt < resolution)
+    t.error_for({step_key, "start", "end"},
+                fmt::format("the time step {:.6g} is below the resolution of time values near "
+                            "t = {:.6g} ({:.3g}); shift time.start towards 0 or give a larger step",
+                            p.dt, std::max(std::abs(p.start), std::abs(p.end)), resolution));
   p.max_cutbacks = t.get_int("max_cutbacks", 0, core::Range::closed(0, 50));
   p.cutback_factor = t.get_number("cutback_factor", 0.5, core::Range{0.0, 1.0, true, true});
   p.dt_min = t.get_number("dt_min", 0.0, core::Range::non_negative());
+  if (p.dt_min > p.dt)
+    t.error_for({"dt_min", step_key},
+                fmt::format("dt_min = {:.6g} exceeds the time step {:.6g}", p.dt_min, p.dt));
   return p;
 }
 
@@ -88,9 +111,9 @@ Scene build_scene(const core::Config& config, bool build_fields) {
 
   if (build_fields)
     for (auto& [kind, handle] : parsed) scene.fields.push_back(kind->build(handle));
-  scene.summary = "scene '" + scene.name + "', " + std::to_string(scene.dimension) + "D, t in [" +
-                  std::to_string(scene.time.start) + ", " + std::to_string(scene.time.end) +
-                  "], dt = " + std::to_string(scene.time.dt) + ", fields:";
+  scene.summary =
+      fmt::format("scene '{}', {}D, t in [{:.6g}, {:.6g}], dt = {:.6g}, fields:", scene.name,
+                  scene.dimension, scene.time.start, scene.time.end, scene.time.dt);
   for (const auto& [kind, handle] : parsed) scene.summary += " " + kind->name;
   return scene;
 }

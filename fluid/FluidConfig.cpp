@@ -116,9 +116,9 @@ FluidConfig parse_fluid_config(const ConfigNode& node, const core::FieldContext&
   c.mesh = core::mesh_from_config(node.child("mesh"), dim, ctx.config_dir);
 
   c.density = node.get_number("density", 1.0, core::Range::positive());
-  const bool has_nu = node.has("viscosity"), has_mu = node.has("dynamic_viscosity");
-  if (has_nu == has_mu)
-    node.error("give exactly one of 'viscosity' (kinematic nu) and 'dynamic_viscosity' (mu)");
+  const bool has_nu =
+      node.one_of({"viscosity", "dynamic_viscosity"}, true, " (kinematic nu or dynamic mu)") ==
+      "viscosity";
   c.viscosity = has_nu ? c.density * node.get_number("viscosity", core::Range::positive())
                        : node.get_number("dynamic_viscosity", core::Range::positive());
 

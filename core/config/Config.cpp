@@ -143,6 +143,20 @@ std::optional<SourceLocation> find_override(const ConfigState& s, const std::str
   }
 }
 
+int override_rank(const ConfigState& s, const std::string& path) {
+  if (s.override_rank.empty()) return -1;
+  for (std::string p = path;; p = parent_path(p)) {
+    if (auto it = s.override_rank.find(p); it != s.override_rank.end()) return it->second;
+    if (p.empty()) return -1;
+  }
+}
+
+bool is_inside(const std::string& p, const std::string& path) {
+  if (path.empty()) return true;
+  if (p.size() < path.size() || p.compare(0, path.size(), path) != 0) return false;
+  return p.size() == path.size() || p[path.size()] == '.' || p[path.size()] == '[';
+}
+
 }  // namespace detail
 
 using namespace detail;
@@ -318,8 +332,81 @@ void ConfigNode::error(const std::string& key, const std::string& message) const
   throw InputError(location(key), with_path(child_path(key), message));
 }
 
+void ConfigNode::error_for(const std::vector<std::string>& keys, const std::string& message) const {
+  if (keys.empty()) error(message);
+  std::string blamed = keys[0];
+  int best = -1;
+  for (const auto& k : keys)
+    if (const int r = override_rank(state(), child_path(k)); r > best) best = r, blamed = k;
+  throw InputError(location(blamed), with_path(child_path(keys[0]), message));
+}
+
+std::optional<std::string> ConfigNode::typo_of(const std::string& key) const {
+  if (!node_.IsMap()) return std::nullopt;
+  std::optional<std::string> best;
+  int best_d = 0;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    if (!it->first.IsScalar()) continue;
+    const std::string& w = it->first.Scalar();
+    if (w == key || state().asked.count(child_path(w))) continue;
+    if (closest_match(w, {key}).empty()) continue;
+    const int d = edit_distance(w, key);
+    if (!best || d < best_d) best = w, best_d = d;
+  }
+  return best;
+}
+
+void ConfigNode::typo_error(const std::string& typo, const std::string& key,
+                            const std::string& why) const {
+  throw InputError(location(typo), "unknown key '" + typo + "' " + section_phrase(path_) +
+                                       "; did you mean '" + key + "'? (" + why + ")");
+}
+
 void ConfigNode::missing(const std::string& key) const {
+  if (auto it = state().removed.find(child_path(key)); it != state().removed.end())
+    throw InputError({it->second, 0, 0}, "missing required key '" + key + "' " +
+                                             section_phrase(path_) + " (this --set removed it)");
+  if (auto typo = typo_of(key)) typo_error(*typo, key, "'" + key + "' is required and missing");
   throw InputError(location(), "missing required key '" + key + "' " + section_phrase(path_));
+}
+
+std::string ConfigNode::one_of(const std::vector<std::string>& keys, bool required,
+                               const std::string& what) const {
+  require_map("keys");
+  std::string list;
+  for (size_t i = 0; i < keys.size(); ++i)
+    list +=
+        std::string(i == 0 ? "" : (i + 1 == keys.size() ? " and " : ", ")) + "'" + keys[i] + "'";
+  std::vector<std::string> given;
+  for (const auto& k : keys)
+    if (has(k)) given.push_back(k);
+  if (given.empty()) {
+    if (!required) return "";
+    for (const auto& k : keys)
+      if (auto typo = typo_of(k)) typo_error(*typo, k, "one of " + list + " is required");
+    for (const auto& k : keys)
+      if (auto it = state().removed.find(child_path(k)); it != state().removed.end())
+        throw InputError(
+            {it->second, 0, 0},
+            with_path(path_, "give one of " + list + what + " (this --set removed '" + k + "')"));
+    error("give one of " + list + what);
+  }
+  if (given.size() == 1) return given[0];
+  // The latest --set among them wins if it wrote exactly one of them.
+  std::string winner;
+  int best = -1, ties = 0;
+  for (const auto& k : given) {
+    const int r = override_rank(state(), child_path(k));
+    if (r > best)
+      best = r, winner = k, ties = 1;
+    else if (r == best)
+      ++ties;
+  }
+  if (best < 0 || ties > 1) error_for(given, "give only one of " + list + what + ", not both");
+  YAML::Node self(node_);
+  for (const auto& k : given)
+    if (k != winner) self.remove(k);
+  return winner;
 }
 
 void ConfigNode::require_map(const char* what) const {

@@ -2,7 +2,8 @@
 // YAML configuration with a schema layer. Every value is read through a ConfigNode, which
 // checks type, range and allowed words and reports errors as InputError with file:line:column.
 // Every key that is read (or asked for) is recorded; Config::check_unknown_keys() then rejects
-// keys nobody asked for, with a "did you mean" suggestion among the keys asked for there.
+// keys nobody asked for, with a "did you mean" suggestion among the keys asked for there. A
+// required key that is missing beside a misspelling of it is reported as that typo.
 //
 // Calling order:
 //   Config cfg = Config::load("scene.yaml", {"time.dt=0.005", "coupling.algorithm=monolithic"});
@@ -67,12 +68,24 @@ class ConfigNode {
   SourceLocation location(const std::string& key) const;  // of a child key (or this node)
   [[noreturn]] void error(const std::string& message) const;
   [[noreturn]] void error(const std::string& key, const std::string& message) const;
+  // An error that several keys of this section cause together (end <= start): placed at the
+  // latest --set among them if one wrote any, else at the first key; the message names the
+  // first key's path.
+  [[noreturn]] void error_for(const std::vector<std::string>& keys,
+                              const std::string& message) const;
 
   bool is_map() const;
   bool is_sequence() const;
   bool is_scalar() const;
   bool has(const std::string& key) const;  // records the key as known
   std::vector<std::string> keys() const;   // in file order; marks none as used
+  // Of mutually exclusive keys (dt | steps, file | generator), the one given ("" if none and
+  // not required). A --set of one replaces the others given in the file (they are removed from
+  // the tree, so the resolved config shows what ran); two given in the file, or by the same
+  // --set, is an error; none given, when required, is an error (naming a misspelled key beside
+  // it if there is one). `what` follows the list of keys in messages, e.g. " (number of steps)".
+  std::string one_of(const std::vector<std::string>& keys, bool required,
+                     const std::string& what = "") const;
 
   // Sub-sections. child() requires the key and a mapping (an empty value counts as an empty
   // mapping); optional_child() returns nothing when the key is absent.
@@ -125,6 +138,10 @@ class ConfigNode {
   SourceLocation self_value_location() const;  // of this node's own value (sequence elements)
   SourceLocation mark_location(const YAML::Mark& mark) const;
   [[noreturn]] void missing(const std::string& key) const;
+  // A key written here that nobody asked for and that is a likely misspelling of `key`.
+  std::optional<std::string> typo_of(const std::string& key) const;
+  [[noreturn]] void typo_error(const std::string& typo, const std::string& key,
+                               const std::string& why) const;
   void require_map(const char* what) const;
   void set_default(const std::string& key, const YAML::Node& value) const;
   YAML::Node required(const std::string& key) const;  // the value, or a missing-key error

@@ -132,15 +132,35 @@ void check_keys_are_unique(const ConfigState& s, const YAML::Node& node, const s
   }
 }
 
-void record_override(ConfigState& s, const std::string& path, const std::string& where) {
-  // A later override of a section replaces what earlier overrides wrote inside it.
-  for (auto it = s.overridden.begin(); it != s.overridden.end();) {
-    const std::string& p = it->first;
-    const bool inside = p.size() > path.size() && p.compare(0, path.size(), path) == 0 &&
-                        (p[path.size()] == '.' || p[path.size()] == '[');
-    it = inside ? s.overridden.erase(it) : std::next(it);
-  }
+// Forget what earlier overrides wrote or removed inside `path` (a later override of a section
+// replaces all of it).
+void forget_inside(ConfigState& s, const std::string& path) {
+  const auto erase = [&](auto& map) {
+    for (auto it = map.begin(); it != map.end();)
+      it = is_inside(it->first, path) ? map.erase(it) : std::next(it);
+  };
+  erase(s.overridden);
+  erase(s.override_rank);
+  erase(s.removed);
+}
+
+void record_override(ConfigState& s, const std::string& path, const std::string& where, int rank) {
+  forget_inside(s, path);
   s.overridden[path] = where;
+  s.override_rank[path] = rank;
+}
+
+void record_removal(ConfigState& s, const std::string& path, const std::string& where) {
+  forget_inside(s, path);
+  s.removed[path] = where;
+}
+
+std::vector<std::string> map_keys(const YAML::Node& map) {
+  std::vector<std::string> keys;
+  if (map.IsMap())
+    for (auto it = map.begin(); it != map.end(); ++it)
+      if (it->first.IsScalar()) keys.push_back(it->first.Scalar());
+  return keys;
 }
 
 std::string trim(const std::string& s) {
@@ -149,7 +169,9 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
-void apply_override(ConfigState& s, const std::string& text) {
+// "a.b=value" sets (or adds) a value; "a.b=null" (or ~) removes the key, so that e.g. 'steps'
+// can give way to 'dt'. A null list element stays a null element (lists keep their indices).
+void apply_override(ConfigState& s, const std::string& text, int rank) {
   const SourceLocation loc{"--set " + text, 0, 0};
   const auto bad = [&loc](const std::string& msg) { fail(loc, "", msg); };
   const size_t eq = text.find('=');
@@ -188,6 +210,7 @@ void apply_override(ConfigState& s, const std::string& text) {
     bad("the value '" + raw + "' is not valid YAML: " + e.msg);
   }
 
+  const bool remove = value.IsNull();
   YAML::Node cur(s.root);
   std::string cur_path;
   for (size_t i = 0; i < segs.size(); ++i) {
@@ -202,15 +225,25 @@ void apply_override(ConfigState& s, const std::string& text) {
     }
     const std::string key_path = cur_path.empty() ? seg.name : cur_path + "." + seg.name;
     const bool exists = find_entry(cur, seg.name).has_value();
+    if (remove && !exists) {
+      const std::string hint = closest_match(seg.name, map_keys(cur));
+      bad("cannot remove '" + path + "': there is no key '" + seg.name + "' " +
+          section_phrase(cur_path) + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+    }
     if (last && !seg.index) {
+      if (remove) {
+        cur.remove(seg.name);
+        record_removal(s, key_path, loc.file);
+        return;
+      }
       cur[seg.name] = value;
-      record_override(s, key_path, loc.file);
+      record_override(s, key_path, loc.file, rank);
       return;
     }
     if (!exists) {
       if (seg.index) bad("cannot set '" + path + "': the list '" + key_path + "' does not exist");
       cur[seg.name] = YAML::Node(YAML::NodeType::Map);
-      record_override(s, key_path, loc.file);
+      record_override(s, key_path, loc.file, rank);
     }
     YAML::Node next = cur[seg.name];
     cur.reset(next);
@@ -223,7 +256,7 @@ void apply_override(ConfigState& s, const std::string& text) {
       cur_path += "[" + std::to_string(*seg.index) + "]";
       if (last) {
         cur[*seg.index] = value;
-        record_override(s, cur_path, loc.file);
+        record_override(s, cur_path, loc.file, rank);
         return;
       }
       YAML::Node elem = cur[*seg.index];
@@ -255,10 +288,9 @@ void check_known(const ConfigState& s, const YAML::Node& node, const std::string
         if (!find_entry(node, c) || s.defaulted.count(path.empty() ? c : path + "." + c))
           candidates.push_back(c);
     std::string msg = "unknown key '" + key + "' " + section_phrase(path);
+    // Only a close key is a hint; a list of unrelated keys sends the reader the wrong way.
     if (const std::string hint = closest_match(key, candidates); !hint.empty())
       msg += "; did you mean '" + hint + "'?";
-    else if (!candidates.empty())
-      msg += "; other keys read here: " + join(candidates);
     throw InputError(find_override(s, key_path).value_or(at_mark(s.file, it->first.Mark())), msg);
   }
 }
@@ -307,7 +339,8 @@ Config Config::from_string(const std::string& text, const std::string& name,
         at_mark(name, s->root.Mark()),
         "expected the top level to be 'key: value' lines (sections), got " + describe(s->root));
   check_keys_are_unique(*s, s->root, "");
-  for (const auto& o : overrides) apply_override(*s, o);
+  for (size_t i = 0; i < overrides.size(); ++i)
+    apply_override(*s, overrides[i], static_cast<int>(i));
   Config c;
   c.state_ = std::move(s);
   return c;

@@ -26,6 +26,8 @@ struct ConfigState {
   // the candidates for "did you mean", shared by all elements of a list.
   std::map<std::string, std::vector<std::string>> asked_in;
   std::map<std::string, std::string> overridden;  // path -> "--set a.b=c" that wrote it
+  std::map<std::string, int> override_rank;       // path -> index of that --set (later wins)
+  std::map<std::string, std::string> removed;     // path -> "--set a.b=null" that removed it
   std::set<std::string> defaulted;                // paths whose value is a written default
 };
 
@@ -47,5 +49,9 @@ std::optional<Entry> find_entry(const YAML::Node& map, const std::string& key);
 SourceLocation at_mark(const std::string& file, const YAML::Mark& m);
 // The "--set ..." that wrote path or one of its parents, if any.
 std::optional<SourceLocation> find_override(const ConfigState& s, const std::string& path);
+// Index of that --set among the overrides (-1: the value comes from the file).
+int override_rank(const ConfigState& s, const std::string& path);
+// True for p == path or p inside it ("a.b" is inside "a"; so are "a[0]" and "a.b.c").
+bool is_inside(const std::string& p, const std::string& path);
 
 }  // namespace fsci::core::detail

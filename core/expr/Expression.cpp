@@ -13,9 +13,12 @@
 // branch that can never be taken does not count.
 #include "core/expr/Expression.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <utility>
 
 #include "core/config/Config.hpp"
 
@@ -95,6 +98,49 @@ std::string format_number(double v) {
   char buf[40];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
+}
+
+// Characters that look like operators or constants, with what to write instead.
+constexpr std::pair<long, const char*> kLookAlikes[] = {
+    {0x2212, "-"},  {0x2013, "-"},  {0x2014, "-"},  {0x00D7, "*"},  {0x00B7, "*"},   {0x22C5, "*"},
+    {0x2217, "*"},  {0x00F7, "/"},  {0x2215, "/"},  {0x00B2, "^2"}, {0x00B3, "^3"},  {0x03C0, "pi"},
+    {0x2264, "<="}, {0x2265, ">="}, {0x2260, "!="}, {0x00A0, " "},  {0x2009, " "},   {0x202F, " "},
+    {0x2018, "'"},  {0x2019, "'"},  {0x201C, "\""}, {0x201D, "\""}, {0x221A, "sqrt"}};
+
+std::string hex(unsigned long v, int digits) {
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "%0*lX", digits, v);
+  return buf;
+}
+
+// Bytes of the UTF-8 sequence starting at i (0 if the lead byte is invalid or the sequence is
+// cut short or malformed).
+size_t utf8_length(const std::string& s, size_t i) {
+  const auto b = static_cast<unsigned char>(s[i]);
+  const size_t n = b < 0x80           ? 1
+                   : (b >> 5) == 0x6  ? 2
+                   : (b >> 4) == 0xE  ? 3
+                   : (b >> 3) == 0x1E ? 4
+                                      : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
+  return n;
+}
+
+long utf8_code_point(const std::string& s, size_t i, size_t n) {
+  const auto b = static_cast<unsigned char>(s[i]);
+  long cp = n == 1 ? b : n == 2 ? (b & 0x1F) : n == 3 ? (b & 0x0F) : (b & 0x07);
+  for (size_t k = 1; k < n; ++k) cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3F);
+  return cp;
+}
+
+// Characters before byte `pos` (continuation bytes 10xxxxxx do not start one).
+size_t character_index(const std::string& s, size_t pos) {
+  size_t n = 0;
+  for (size_t i = 0; i < pos && i < s.size(); ++i)
+    if ((static_cast<unsigned char>(s[i]) & 0xC0) != 0x80) ++n;
+  return n;
 }
 
 bool is_name_start(char c) {
@@ -270,9 +316,30 @@ class ExpressionCompiler {
 
   // --- errors ------------------------------------------------------------------------------
 
+  // Positions in messages count characters (UTF-8 sequences count once), so they match what
+  // the user sees; ExpressionError::position() is the same count.
   [[noreturn]] void fail(size_t pos, const std::string& what, const std::string& tail = "") const {
+    const size_t at = character_index(text_, pos);
     throw ExpressionError(
-        pos, what + " at position " + std::to_string(pos) + " in '" + text_ + "'" + tail);
+        at, what + " at position " + std::to_string(at) + " in '" + text_ + "'" + tail);
+  }
+
+  // A byte >= 0x80 starts (or continues) a multi-byte UTF-8 character: name the whole
+  // character, its code point, and the ASCII spelling of the usual look-alikes.
+  [[noreturn]] void fail_non_ascii(size_t i) const {
+    const size_t len = utf8_length(text_, i);
+    const std::string ch = text_.substr(i, len);
+    const long cp = len ? utf8_code_point(text_, i, len) : -1;
+    if (cp < 0)
+      fail(i,
+           "unexpected byte 0x" + hex(static_cast<unsigned char>(text_[i]), 2) +
+               " (not valid UTF-8 text)",
+           "; expressions are written in ASCII");
+    std::string hint = "; expressions are written in ASCII";
+    for (const auto& [code, ascii] : kLookAlikes)
+      if (code == cp) hint = std::string("; write '") + ascii + "' instead";
+    fail(i, "unexpected character '" + ch + "' (U+" + hex(static_cast<unsigned long>(cp), 4) + ")",
+         hint);
   }
 
   std::string token_text() const { return text_.substr(pos_, end_ - pos_); }
@@ -327,6 +394,9 @@ class ExpressionCompiler {
     if (c == '&') fail(i, "'&' is not an operator", "; use '&&'");
     if (c == '|') fail(i, "'|' is not an operator", "; use '||'");
     if (c == '!') fail(i, "'!' is not an operator", "; use '!=' to compare or 'c ? 0 : 1'");
+    if (static_cast<unsigned char>(c) >= 0x80) fail_non_ascii(i);
+    if (!std::isprint(static_cast<unsigned char>(c)))
+      fail(i, "unexpected control character 0x" + hex(static_cast<unsigned char>(c), 2));
     fail(i, std::string("unexpected character '") + c + "'");
   }
 
@@ -558,6 +628,19 @@ Expression::Expression(double constant)
 Expression::Expression(const std::string& text, const std::map<std::string, double>& constants)
     : text_(text) {
   ExpressionCompiler(text_, constants, *this).compile();
+  if (constant_ && !std::isfinite((*this)(0, 0, 0, 0)))
+    throw ExpressionError(0, "expression '" + text_ + "' evaluates to " +
+                                 format_number((*this)(0, 0, 0, 0)) +
+                                 " everywhere (a division by zero, or log, sqrt, pow outside "
+                                 "their domain)");
+}
+
+std::optional<std::array<double, 3>> Expression::first_non_finite(const std::vector<double>& xyz,
+                                                                  double t) const {
+  for (size_t i = 0; i + 2 < xyz.size(); i += 3)
+    if (!std::isfinite((*this)(xyz[i], xyz[i + 1], xyz[i + 2], t)))
+      return std::array<double, 3>{xyz[i], xyz[i + 1], xyz[i + 2]};
+  return std::nullopt;
 }
 
 double Expression::operator()(double x, double y, double z, double t) const {

@@ -6,9 +6,14 @@
 // (right-associative power), unary -, comparisons < <= > >= == != (1 or 0), && ||, and
 // c ? a : b. Functions: sin cos tan asin acos atan atan2 sinh cosh tanh exp log log10 sqrt abs
 // floor ceil min max pow. Constants: pi, e.
-// A parse error throws ExpressionError with the 0-based character position and what was
-// expected there; callers turn it into an InputError at the config location.
+// A parse error throws ExpressionError with the 0-based character position (UTF-8 characters
+// count once) and what was expected there; callers turn it into an InputError at the config
+// location. A constant expression that is not finite ("1/0", "log(0)") is a parse error too;
+// first_non_finite() finds where a variable one fails (check it at the nodes it will be used
+// on, at the start time).
+#include <array>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,6 +40,9 @@ class Expression {
   double operator()(double x, double y, double z, double t) const;
   double operator()(const double* X, double t) const { return (*this)(X[0], X[1], X[2], t); }
   bool is_constant() const { return constant_; }
+  // The first point of xyz (x, y, z triples) where the value at time t is NaN or infinite.
+  std::optional<std::array<double, 3>> first_non_finite(const std::vector<double>& xyz,
+                                                        double t) const;
   bool depends_on_time() const { return uses_t_; }
   const std::string& text() const { return text_; }
 

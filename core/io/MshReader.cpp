@@ -30,6 +30,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -692,6 +693,9 @@ void MshParser::assign_parents(Mesh& mesh) const {
 }  // namespace
 
 Mesh read_msh(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError({path, 0, 0}, "cannot read mesh file: it is a directory, expected a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path, 0, 0}, "cannot open mesh file (missing or unreadable)");
   std::ostringstream ss;

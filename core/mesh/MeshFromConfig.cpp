@@ -46,12 +46,14 @@ CellType parse_cell_type(const ConfigNode& node, const std::string& key, int dim
 
 Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_dir) {
   Mesh mesh;
-  if (n.has("file")) {
-    if (n.has("generator")) n.error("file", "give either 'file' or 'generator', not both");
+  if (n.one_of({"file", "generator"}, true, " (a built-in mesh)") == "file") {
     std::filesystem::path p = n.get_string("file");
     if (p.is_relative() && !config_dir.empty()) p = std::filesystem::path(config_dir) / p;
-    if (!std::filesystem::exists(p))
+    std::error_code ec;
+    if (!std::filesystem::exists(p, ec))
       n.error("file", "mesh file '" + p.string() + "' does not exist");
+    if (std::filesystem::is_directory(p, ec))
+      n.error("file", "mesh file '" + p.string() + "' is a directory; expected a Gmsh .msh file");
     mesh = read_msh(p.string());
     if (mesh.dim != dim)
       n.error("file", "mesh file '" + p.string() + "' is " + std::to_string(mesh.dim) +

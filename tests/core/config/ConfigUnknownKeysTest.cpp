@@ -86,7 +86,7 @@ TEST(ConfigUnknownKeys, TopLevelAndNoSuggestion) {
   d.root().child("time").get_number("dt");
   d.root().child("time").get_number("start", 0.0);
   EXPECT_EQ(input_error([&] { d.check_unknown_keys(); }),
-            "s.yaml:4:3: error: unknown key 'foo' in section 'time'; other keys read here: start");
+            "s.yaml:4:3: error: unknown key 'foo' in section 'time'");
 }
 
 TEST(ConfigUnknownKeys, KeysAlreadyWrittenAreNotSuggested) {

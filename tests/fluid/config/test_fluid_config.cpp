@@ -68,7 +68,7 @@ TEST(FluidConfig, UnknownVariableInExpression) {
 
 TEST(FluidConfig, OtherMistakes) {
   EXPECT_THAT(error_of(kMesh + "  viscosity: 0.01\n  dynamic_viscosity: 0.01\n"),
-              HasSubstr("give exactly one of 'viscosity'"));
+              HasSubstr("give only one of 'viscosity' and 'dynamic_viscosity'"));
   EXPECT_THAT(error_of(kMesh + "  viscosity: 0.01\n"
                                "  dirichlet:\n    - {boundary: xmin, velocity: [1, 0, 0]}\n"),
               HasSubstr("expected a list of 2 components"));
