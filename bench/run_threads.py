@@ -27,6 +27,8 @@ Cases:
   beam-2.5k  the 3D cantilever of the FEniCSx peer's beam_3d.py (Neo-Hooke hex8, nu = 0.3,
   beam-16k   dead traction (0, 0, -2 t) on x = 10, t = 0.2 .. 1 in 5 load steps, CHOLMOD) on
   beam-50k   [32, 4, 4], [64, 8, 8] and [96, 12, 12] cells: configs/beam-3d.yaml with --set
+             (no field output: the peer writes none; the checkpoint at the end is written)
+  beam-112k  the same on [128, 16, 16] cells (not in the default set: for auto's threshold)
 
 Usage:
     bench/run_threads.py --before PATH [--fsci PATH] [--out FILE] [--rounds N]
@@ -51,7 +53,7 @@ DEFAULT_FSCI = os.path.join(REPO, "build", "release", "app", "fsci")
 
 BEAM_SETS = ["--set", "fields.structure.bodies[0].material.poisson_ratio=0.3",
              "--set", "fields.structure.bodies[0].technology=standard",
-             "--set", "time.steps=5",
+             "--set", "time.steps=5", "--set", "output.fields=false",
              "--set", 'fields.structure.neumann=[{boundary: xmax, type: dead-traction, '
                       'value: [0, 0, "-2*t"]}]']
 CASES = {
@@ -65,7 +67,12 @@ CASES = {
     "beam-50k": ("3D cantilever [96,12,12], 49,179 DOFs",
                  ["configs/beam-3d.yaml", "--set",
                   "fields.structure.bodies[0].mesh.cells=[96,12,12]"] + BEAM_SETS),
+    # Not in the default set: where two threads start to pay (auto's threshold).
+    "beam-112k": ("3D cantilever [128,16,16], 111,843 DOFs",
+                  ["configs/beam-3d.yaml", "--set",
+                   "fields.structure.bodies[0].mesh.cells=[128,16,16]"] + BEAM_SETS),
 }
+DEFAULT_CASES = ["dfg", "beam-2.5k", "beam-16k", "beam-50k"]
 SETTINGS = ["shipped", "auto", "one", "two"]
 
 CPU_LOOP = "while True: pass"
@@ -146,9 +153,13 @@ def main():
     ap.add_argument("--out", default=os.path.join(REPO, "bench", "results", "threads.md"))
     ap.add_argument("--rounds", type=int, default=2)
     ap.add_argument("--loads", nargs="+", default=["idle", "cpu", "mem", "compile"])
-    ap.add_argument("--cases", nargs="+", default=list(CASES))
+    ap.add_argument("--cases", nargs="+", default=DEFAULT_CASES, choices=list(CASES))
     ap.add_argument("--settings", nargs="+", default=SETTINGS)
     ap.add_argument("--timeout", type=float, default=900, help="seconds per run")
+    ap.add_argument("--title", default="Threads on a busy machine: shipped defaults, `auto`, "
+                    "one and two threads")
+    ap.add_argument("--note", default="", help="a paragraph for the head of the table (e.g. "
+                    "how the run was started)")
     args = ap.parse_args()
     settings = [s for s in args.settings if s != "shipped" or args.before]
     for b in [args.fsci] + ([args.before] if args.before else []):
@@ -187,7 +198,9 @@ def write_table(args, settings, runs, started, load_start, load_end):
         return [r[i] for r in runs if r[0] == load and r[1] == case and r[2] == s]
 
     others = [s for s in settings if s != "one"]
-    L = ["# Threads on a busy machine: shipped defaults, `auto`, one and two threads\n"]
+    L = [f"# {args.title}\n"]
+    if args.note:
+        L.append(args.note + "\n")
     L.append(f"Written by `bench/run_threads.py` on {started}: every case with every setting, "
              f"under every load, {args.rounds} rounds, in this one invocation. Command: "
              f"`bench/run_threads.py --fsci {os.path.relpath(args.fsci, REPO)}"

@@ -1,6 +1,7 @@
 #include "core/la/ThreadPlan.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -31,16 +32,18 @@ std::string setting(const char* name, int n) {
 
 }  // namespace
 
-int ThreadPlan::threads_for(double flops) const {
+int ThreadPlan::threads_for(double flops, double free_cpus) const {
   if (!by_size) return blas;
-  return flops >= kAutoParallelFlops ? blas : 1;
+  if (flops < kAutoParallelFlops) return 1;
+  const double free_rounded = std::floor(std::min(free_cpus, 1e6) + 0.2);
+  return std::clamp(static_cast<int>(free_rounded), 1, blas);
 }
 
 std::string ThreadPlan::describe() const {
   std::ostringstream s;
   if (by_size && blas > 1) {
-    s << "1 thread for factorizations below " << kAutoParallelFlops << " flops, " << blas
-      << " at or above; OpenMP " << openmp;
+    s << "1 thread for factorizations below " << kAutoParallelFlops << " flops, up to " << blas
+      << " at or above (as many as other work leaves free); OpenMP " << openmp;
   } else {
     s << blas << " BLAS thread" << (blas == 1 ? "" : "s") << ", OpenMP " << openmp;
   }

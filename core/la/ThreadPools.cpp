@@ -2,10 +2,13 @@
 
 #include <dlfcn.h>
 
+#include <cmath>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 #include "core/log/Log.hpp"
+#include "core/util/OtherCpuUse.hpp"
 
 namespace fsci::core {
 
@@ -77,6 +80,9 @@ struct State {
   ThreadPlan plan;
   int blas_applied = 0, openmp_applied = 0;  // 0: not applied yet
   bool decision_logged = false;              // the first factorization's count is always logged
+  // auto: other work on the mask's CPUs, measured from one factorization to the next.
+  std::optional<OtherCpuUse> other_use;
+  std::optional<double> others;  // the last measurement (cores); none yet: assume busy
 };
 
 State& state() {
@@ -89,6 +95,7 @@ void ensure_configured(State& s) {
   if (s.configured) return;
   s.cores = usable_cores();
   s.plan = plan_threads({}, process_environment(), s.cores.count);
+  s.other_use.emplace(s.cores.cpus);
   s.configured = true;
 }
 
@@ -119,6 +126,8 @@ const ThreadPlan& configure_threads(const ThreadRequest& request) {
   s.configured = true;
   s.blas_applied = s.openmp_applied = 0;
   s.decision_logged = false;
+  s.other_use.emplace(s.cores.cpus);
+  s.others.reset();
   apply(s, s.plan.by_size ? 1 : s.plan.blas, s.plan.openmp);
   return s.plan;
 }
@@ -141,16 +150,30 @@ int set_threads_for_factorization(double flops, const char* solver) {
   State& s = state();
   std::lock_guard lock(s.mutex);
   ensure_configured(s);
-  const int blas = s.plan.threads_for(flops);
+  if (s.plan.by_size && s.plan.blas > 1)
+    if (auto o = s.other_use->since_last()) s.others = o;
+  // Until other work has been measured, the CPUs count as taken: one thread.
+  const double mask = static_cast<double>(s.cores.cpus.size());
+  const double free_cpus = s.others ? mask - *s.others : 1.0;
+  const int blas = s.plan.threads_for(flops, free_cpus);
   const int before = s.blas_applied;
   apply(s, blas, s.plan.openmp);
   if (before != blas || !s.decision_logged) {
     s.decision_logged = true;
     std::ostringstream why;
-    if (s.plan.by_size)
-      why << "auto: " << (blas > 1 ? "at or above " : "below ") << kAutoParallelFlops << " flops";
-    else
+    if (s.plan.by_size) {
+      why << "auto: " << (flops >= kAutoParallelFlops ? "at or above " : "below ")
+          << kAutoParallelFlops << " flops";
+      if (flops >= kAutoParallelFlops && s.plan.blas > 1) {
+        if (s.others)
+          why << "; other work used " << std::round(10 * *s.others) / 10 << " of " << mask
+              << " CPUs since the last factorization";
+        else
+          why << "; other work not measured yet";
+      }
+    } else {
       why << s.plan.source;
+    }
     logger("fsci.threads")
         ->info("{} factorization of {:.3g} flops: {} BLAS thread{}, OpenMP {} ({})", solver, flops,
                blas, blas == 1 ? "" : "s", s.plan.openmp, why.str());

@@ -37,7 +37,9 @@ const ThreadPlan& thread_plan();
 const UsableCores& thread_cores();  // what the plan was made for
 
 // Sets the pools for a factorization predicted to need `flops` (0 for one without BLAS-3 work,
-// e.g. CHOLMOD's simplicial path) and returns the BLAS threads in effect. Logs a line (logger
+// e.g. CHOLMOD's simplicial path) and returns the BLAS threads in effect. Under `auto`, a large
+// factorization gets the CPUs other work left free since the previous call (OtherCpuUse.hpp;
+// one thread until that has been measured over at least 0.2 s). Logs a line (logger
 // "fsci.threads") at the first call and when the count changes, naming `solver` and the flops.
 int set_threads_for_factorization(double flops, const char* solver);
 

@@ -129,6 +129,7 @@ UsableCores usable_cores() {
   }
   u.affinity = static_cast<int>(cpus.size());
   u.affinity_list = cpu_list(cpus);
+  u.cpus = cpus;
   std::string self;
   if (read_text("/proc/self/cgroup", self)) u.quota = cgroup_cpu_quota("/sys/fs/cgroup", self);
   u.count = u.affinity;

@@ -7,6 +7,7 @@
 // Calling order: usable_cores() at any time (it reads the kernel's view each call);
 // cgroup_cpu_quota() is the parser behind it, exposed so tests can feed it files.
 #include <string>
+#include <vector>
 
 namespace fsci::core {
 
@@ -17,6 +18,7 @@ struct UsableCores {
   // "2 (affinity mask 0-1, no cgroup CPU quota)"
   std::string describe() const;
   std::string affinity_list;  // the mask as a CPU list, "0-1"
+  std::vector<int> cpus;      // the mask's CPU numbers
 };
 
 UsableCores usable_cores();

@@ -33,7 +33,7 @@ TEST(ThreadPlan, AutoUsesOneThreadForSmallFactorizationsAndAllCoresForLargeOnes)
   EXPECT_EQ(p.threads_for(1.8e9), 1);  // DFG 2D-1, UMFPACK
   EXPECT_EQ(p.threads_for(0.99 * kAutoParallelFlops), 1);
   EXPECT_EQ(p.threads_for(kAutoParallelFlops), 2);
-  EXPECT_EQ(p.threads_for(8.5e10), 2);  // 3D cantilever, 115k DOFs
+  EXPECT_EQ(p.threads_for(8.5e10), 1);  // 3D cantilever, 112k DOFs
   EXPECT_NE(p.source.find("auto"), std::string::npos);
   EXPECT_TRUE(p.notes.empty());
   // Eight usable cores: large factorizations take all eight, OpenMP still one.
@@ -42,6 +42,24 @@ TEST(ThreadPlan, AutoUsesOneThreadForSmallFactorizationsAndAllCoresForLargeOnes)
   EXPECT_EQ(p8.openmp, 1);
   // One usable core: one thread whatever the size.
   EXPECT_EQ(plan_threads({}, env_of({}), 1).threads_for(1e12), 1);
+}
+
+TEST(ThreadPlan, AutoLeavesTheCoresOtherWorkUses) {
+  const ThreadPlan p = plan_threads({}, env_of({}), 2);
+  const double large = 10 * kAutoParallelFlops;
+  EXPECT_EQ(p.threads_for(large, 2.0), 2);   // idle
+  EXPECT_EQ(p.threads_for(large, 1.85), 2);  // a little other work
+  EXPECT_EQ(p.threads_for(large, 1.7), 1);   // 0.3 of a core taken: it would stall the calls
+  EXPECT_EQ(p.threads_for(large, 0.0), 1);   // two CPU loops: never below one
+  EXPECT_EQ(p.threads_for(1e6, 2.0), 1);     // small stays on one thread
+  const ThreadPlan p8 = plan_threads({}, env_of({}), 8);
+  EXPECT_EQ(p8.threads_for(large, 5.2), 5);
+  EXPECT_EQ(p8.threads_for(large, 4.7), 4);
+  EXPECT_EQ(p8.threads_for(large, 64.0), 8);  // a 64-CPU mask under an 8-core quota
+  // A fixed plan is the user's choice: other work does not change it.
+  EXPECT_EQ(plan_threads({2, "x"}, env_of({}), 2).threads_for(large, 0.0), 2);
+  EXPECT_EQ(plan_threads({}, env_of({{"OPENBLAS_NUM_THREADS", "2"}}), 2).threads_for(large, 0.0),
+            2);
 }
 
 TEST(ThreadPlan, ExplicitSettingIsCappedAtTheUsableCores) {

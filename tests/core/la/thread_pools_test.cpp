@@ -124,9 +124,13 @@ TEST(ThreadPools, AutoDecidesPerFactorizationBySize) {
   if (pool) {
     EXPECT_EQ(blas_threads_in_effect(), 1);
   }
-  EXPECT_EQ(set_threads_for_factorization(10 * kAutoParallelFlops, "test"), cores);
+  // Large: all cores that other work leaves free (measured since the last factorization, so
+  // on a busy machine one), never more than the usable cores.
+  const int large = set_threads_for_factorization(10 * kAutoParallelFlops, "test");
+  EXPECT_GE(large, 1);
+  EXPECT_LE(large, cores);
   if (pool) {
-    EXPECT_EQ(blas_threads_in_effect(), cores);
+    EXPECT_EQ(blas_threads_in_effect(), large);
   }
   if (thread_runtimes().openmp_pool) {
     EXPECT_EQ(openmp_threads_in_effect(), 1);
