@@ -19,11 +19,10 @@ Accuracy levels: the errors of the peer's three reference configurations (Q2 8x8
 Q1 64x64, as measured by the peer in this run), and the rounded values named in the issue
 (0.18 %, 0.06 %, 0.14 %) as a second, stricter-or-equal set.
 
-The peer script is never copied: its path is an argument (default
-/work/shared/peers/cooks_membrane.py). Its results go to a temporary directory.
+The peer script is never copied: its path is a required argument (--peer). Its results go to a temporary directory.
 
 Usage:
-    bench/run_cooks_vs_peer.py [--peer PATH] [--bench PATH] [--out FILE] [--rounds N]
+    bench/run_cooks_vs_peer.py --peer PATH [--bench PATH] [--out FILE] [--rounds N]
                                [--threads 1 2]
 """
 
@@ -38,7 +37,6 @@ import tempfile
 from sidebyside import cpu_model, load_average, merge_min, run
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DEFAULT_PEER = "/work/shared/peers/cooks_membrane.py"
 DEFAULT_BENCH = os.path.join(REPO, "build", "release", "bench", "bench_structure")
 U_REF = 14.74  # mm, the converged value the issue's errors refer to
 Q2_N = [6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 20]
@@ -145,7 +143,7 @@ def all_rows_table(L, title, rows):
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--peer", default=DEFAULT_PEER, help="peer script (cooks_membrane.py)")
+    ap.add_argument("--peer", required=True, help="peer script (cooks_membrane.py)")
     ap.add_argument("--bench", default=DEFAULT_BENCH, help="fsci's bench_structure executable")
     ap.add_argument("--out", default=os.path.join(REPO, "bench", "results",
                                                   "structure-vs-peer.md"))
@@ -202,7 +200,7 @@ def main():
              "static steps after the first start from the load predictor, the linearized "
              "response to the load increment solved with the last factorization); t_solve: the "
              "10 load steps; t_setup: mesh + field (DOF map, pattern, solver objects)")
-    L.append(f"* peer: `{args.peer}` run as `/usr/bin/python3 {os.path.basename(args.peer)} "
+    L.append(f"* peer: `{os.path.basename(args.peer)}` run as `/usr/bin/python3 {os.path.basename(args.peer)} "
              f"--N {' '.join(map(str, PEER_Q2_N))} --degrees 2 --ref-N 0 --outdir <tmp>` and "
              f"`--N {' '.join(map(str, PEER_Q1_N))} --degrees 1 ...` (its defaults: Newton to "
              "||R|| < 1e-10 from the last converged step, MUMPS LU, a JIT warm-up before the "

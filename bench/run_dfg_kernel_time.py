@@ -30,6 +30,12 @@ SCENE = "configs/dfg-2d-2.yaml"
 DT = 0.01  # the scene's time step
 
 
+def shown(path):
+    """A binary's path for the results: relative to the repository, or a placeholder."""
+    rel = os.path.relpath(path, REPO)
+    return "FSCI" if rel.startswith("..") else rel
+
+
 def child_env():
     env = dict(os.environ)
     for k in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
@@ -102,8 +108,10 @@ def main():
              f"{args.steps} Crank-Nicolson steps (`--set time.end={args.steps * DT:.6g}`), "
              f"{args.rounds} round(s), the two binaries one after the other. Command: "
              f"`bench/run_dfg_kernel_time.py --before BEFORE --fsci "
-             f"{os.path.relpath(args.fsci, REPO)} --steps {args.steps} --rounds {args.rounds}"
-             f"` (BEFORE: `app/fsci` built from the commit before `solver.threads`).\n")
+             f"{shown(args.fsci)} --steps {args.steps} --rounds {args.rounds}"
+             f"` (BEFORE: `app/fsci` built from the commit before `solver.threads`"
+             + ("; FSCI: a copy of `app/fsci` built from this commit" if shown(args.fsci) == "FSCI"
+                else "") + ").\n")
     L.append(f"* Machine: {cpu_model()}, {os.cpu_count()} hardware threads; load average before "
              "each run in the table (other engineers use this machine).")
     L.append(f"* OPENBLAS_CORETYPE={os.environ.get('OPENBLAS_CORETYPE', '(unset)')}; "

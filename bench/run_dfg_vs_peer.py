@@ -13,11 +13,10 @@ itself and keeps its minimum too). Then, for the c_D error thresholds 1e-3 and 1
 the fastest fsci configuration and the fastest peer level that reach the threshold, their wall times and the ratio, and writes everything to --out (default
 bench/results/fluid-dfg-vs-peer.md).
 
-The peer script is never copied: its path is an argument (default
-/work/shared/peers/dfg_2d_1.py). Its results go to a temporary directory.
+The peer script is never copied: its path is a required argument (--peer). Its results go to a temporary directory.
 
 Usage:
-    bench/run_dfg_vs_peer.py [--peer PATH] [--bench PATH] [--out FILE] [--rounds N]
+    bench/run_dfg_vs_peer.py --peer PATH [--bench PATH] [--out FILE] [--rounds N]
                              [--threads 1 2] [--no-peer-atol]
 """
 
@@ -32,7 +31,6 @@ import tempfile
 from sidebyside import cpu_model, load_average, merge_min, run
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DEFAULT_PEER = "/work/shared/peers/dfg_2d_1.py"
 DEFAULT_BENCH = os.path.join(REPO, "build", "release", "bench", "bench_fluid_dfg")
 CD_REF = 5.57953523384
 THRESHOLDS = (1e-3, 1e-4)
@@ -98,7 +96,7 @@ def first_reaching(rows, thr, robust):
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--peer", default=DEFAULT_PEER, help="peer script (dfg_2d_1.py)")
+    ap.add_argument("--peer", required=True, help="peer script (dfg_2d_1.py)")
     ap.add_argument("--bench", default=DEFAULT_BENCH, help="fsci's bench_fluid_dfg executable")
     ap.add_argument("--out", default=os.path.join(REPO, "bench", "results",
                                                   "fluid-dfg-vs-peer.md"))
@@ -151,7 +149,7 @@ def main():
              "Q2/Q2 on the curved dfg-channel meshes `Q x MR`, UMFPACK, Newton from a Stokes "
              f"guess to a residual of {FSCI_TOL:g}); t_solve: Stokes guess + Newton + forces; "
              "t_setup: config, mesh, DOF map, pattern, solver objects")
-    L.append(f"* peer: `{args.peer}` run as `/usr/bin/python3 {os.path.basename(args.peer)} "
+    L.append(f"* peer: `{os.path.basename(args.peer)}` run as `/usr/bin/python3 {os.path.basename(args.peer)} "
              "--levels 0 1 2 --geom-order 2 --outdir <tmp>` (its defaults: Newton to "
              "||R|| < 1e-11 from zero, MUMPS) and, column `peer @1e-6`, with `--atol 1e-6` as "
              "well; t_solve: Newton (assembly + LU); t_setup: its mesh + setup times")

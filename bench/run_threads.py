@@ -140,6 +140,12 @@ def command(setting, args, case_args):
     return [args.fsci, "run"] + case_args + extra
 
 
+def shown(path):
+    """A binary's path for the results: relative to the repository, or a placeholder."""
+    rel = os.path.relpath(path, REPO)
+    return "FSCI" if rel.startswith("..") else rel
+
+
 def mean(xs):
     return sum(xs) / len(xs) if xs else float("nan")
 
@@ -203,12 +209,14 @@ def write_table(args, settings, runs, started, load_start, load_end):
         L.append(args.note + "\n")
     L.append(f"Written by `bench/run_threads.py` on {started}: every case with every setting, "
              f"under every load, {args.rounds} rounds, in this one invocation. Command: "
-             f"`bench/run_threads.py --fsci {os.path.relpath(args.fsci, REPO)}"
+             f"`bench/run_threads.py --fsci {shown(args.fsci)}"
              + (" --before BEFORE" if args.before else "")
              + f" --rounds {args.rounds} --loads {' '.join(args.loads)}"
              + f" --cases {' '.join(args.cases)} --settings {' '.join(settings)}`"
              + (" (BEFORE: `app/fsci` built from the commit before `solver.threads`)"
-                if args.before else "") + ".\n")
+                if args.before else "")
+             + (" (FSCI: a copy of `app/fsci` built from this commit)"
+                if shown(args.fsci) == "FSCI" else "") + ".\n")
     L.append(f"* Machine: {cpu_model()}, {os.cpu_count()} hardware threads; load average (1, 5, "
              f"15 min) at the start {load_start}, at the end {load_end}. Other engineers use "
              "this machine: the idle rows are not idle (the load before every run is listed "
@@ -220,26 +228,31 @@ def write_table(args, settings, runs, started, load_start, load_end):
              "`solver.threads: auto` (the default); one / two = `--set solver.threads=1 / 2`. "
              "'auto's threads' is the BLAS thread count the run logged for its factorizations.")
     L.append("* Each cell: mean wall time over the rounds divided by the mean wall time of the "
-             "one-thread runs of the same case under the same load; `auto` must stay at or "
-             "below 1.5.\n")
+             "one-thread runs of the same case under the same load, and in brackets the same "
+             "ratio of CPU time (user + system), which other work disturbs far less; `auto` must "
+             "stay at or below 1.5 in wall time.\n")
     L.append("| case | load | one thread: wall [s] (user, sys) | "
-             + " | ".join(f"{s} / one" for s in others) + " | auto's threads |")
+             + " | ".join(f"{s} / one: wall (cpu)" for s in others) + " | auto's threads |")
     L.append("|---|---|---:|" + "---:|" * len(others) + "---|")
     worst = {}
     for case in args.cases:
         for load in args.loads:
             one = mean(pick(load, case, "one", 4))
+            one_cpu = mean([u + y for u, y in zip(pick(load, case, "one", 5),
+                                                  pick(load, case, "one", 6))])
             cells = [CASES[case][0], load,
                      f"{one:.2f} ({mean(pick(load, case, 'one', 5)):.2f}, "
                      f"{mean(pick(load, case, 'one', 6)):.2f})"]
             for s in others:
                 ratio = mean(pick(load, case, s, 4)) / one
-                cells.append(f"{ratio:.2f}")
+                cpu = mean([u + y for u, y in zip(pick(load, case, s, 5),
+                                                  pick(load, case, s, 6))]) / one_cpu
+                cells.append(f"{ratio:.2f} ({cpu:.2f})")
                 worst[s] = max(worst.get(s, 0.0), ratio)
             cells.append(", ".join(sorted(set(pick(load, case, "auto", 7)))) or "-")
             L.append("| " + " | ".join(cells) + " |")
     L.append("")
-    L.append("Largest ratio over all cases and loads: "
+    L.append("Largest wall-time ratio over all cases and loads: "
              + ", ".join(f"{s} {worst[s]:.2f}" for s in others) + ".\n")
     L.append("## Every run\n")
     L.append("| load | case | setting | round | wall [s] | user [s] | sys [s] | BLAS threads "

@@ -7,6 +7,7 @@ import os
 import platform
 import subprocess
 import sys
+import tempfile
 import time
 
 
@@ -26,9 +27,31 @@ def cpu_model():
     return platform.processor() or "unknown"
 
 
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def shown_arg(arg):
+    """An argument as the results show it: paths inside the repository relative to it, the
+    temporary directory as <tmp>, any other absolute path by its file name (the results are read
+    on other machines, where this machine's paths mean nothing)."""
+    if not os.path.isabs(arg):
+        return arg
+    rel = os.path.relpath(arg, REPO)
+    if not rel.startswith(".."):
+        return rel
+    tmp = tempfile.gettempdir()
+    if arg.startswith(tmp + os.sep):
+        first = arg[len(tmp) + 1:].split(os.sep, 1)
+        return "<tmp>" + (os.sep + first[1] if len(first) > 1 else "")
+    if arg.startswith("/usr/"):
+        return arg
+    return os.path.basename(arg)
+
+
 def run(cmd, env, log):
-    """Runs cmd, appends it and the load before/after to log; exits on failure."""
-    log.append(f"$ {' '.join(cmd)}   [load before: {load_average()}]")
+    """Runs cmd, appends it (paths as shown_arg shows them) and the load before/after to log;
+    exits on failure."""
+    log.append(f"$ {' '.join(shown_arg(a) for a in cmd)}   [load before: {load_average()}]")
     p = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     log.append(f"  exit {p.returncode}, load after: {load_average()}")
     if p.returncode != 0:
