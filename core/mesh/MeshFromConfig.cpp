@@ -8,6 +8,7 @@
 #include "core/io/MshReader.hpp"
 #include "core/mesh/generators/ContactBodies.hpp"
 #include "core/mesh/generators/Shapes.hpp"
+#include "core/mesh/generators/SizedGrid.hpp"
 #include "core/mesh/generators/Structured.hpp"
 
 namespace fsci::core {
@@ -59,9 +60,11 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       n.error("file", "mesh file '" + p.string() + "' is " + std::to_string(mesh.dim) +
                           "D but the scene has dimension " + std::to_string(dim));
   } else {
-    const std::vector<std::string> gens2 = {"rectangle",   "cooks-membrane", "hollow-square",
-                                            "dfg-channel", "quarter-disk",   "half-disk"};
-    const std::vector<std::string> gens3 = {"box", "torus", "sphere-octant", "half-cylinder"};
+    const std::vector<std::string> gens2 = {"rectangle",       "cooks-membrane", "hollow-square",
+                                            "dfg-channel",     "quarter-disk",   "half-disk",
+                                            "graded-rectangle"};
+    const std::vector<std::string> gens3 = {"box", "torus", "sphere-octant", "half-cylinder",
+                                            "graded-box"};
     const std::string g = n.get_word("generator", dim == 2 ? gens2 : gens3);
     if (g == "rectangle") {
       auto lo = n.get_numbers("lower", {0.0, 0.0}, 2);
@@ -108,6 +111,35 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       } catch (const std::invalid_argument& e) {
         n.error("element", e.what());
       }
+    } else if (g == "graded-rectangle" || g == "graded-box") {
+      // Cell sizes per axis from (position, size) knots (core/mesh/generators/SizedGrid.hpp).
+      const std::vector<double> dl(dim, 0.0), du(dim, 1.0);
+      auto lo = n.get_numbers("lower", dl, dim);
+      auto hi = n.get_numbers("upper", du, dim);
+      std::array<SizeKnots, 3> knots;
+      const char* axes[3] = {"x", "y", "z"};
+      for (int i = 0; i < dim; ++i) {
+        if (hi[i] <= lo[i]) n.error("upper", "upper corner must exceed lower");
+        if (!n.has(axes[i]))
+          n.error("missing required key '" + std::string(axes[i]) +
+                  "': a list of [position, cell size] knots");
+        double prev = -1e300;
+        for (const auto& k : n.sequence(axes[i])) {
+          if (!k.is_sequence() || k.elements().size() != 2)
+            k.error("expected a [position, cell size] pair");
+          const double x = k.elements()[0].as_number();
+          const double h = k.elements()[1].as_number(Range::positive());
+          if (!(x > prev)) k.error("knot positions must increase");
+          prev = x;
+          knots[i].push_back({x, h});
+        }
+        if (knots[i].empty()) n.error(axes[i], "needs at least one [position, cell size] knot");
+      }
+      const CellType t = parse_cell_type(n, "element", dim);
+      if (dim == 2)
+        mesh = make_sized_rectangle({lo[0], lo[1]}, {hi[0], hi[1]}, {knots[0], knots[1]}, t);
+      else
+        mesh = make_sized_box(vec3(lo), vec3(hi), knots, t);
     } else if (g == "cooks-membrane") {
       mesh = make_cooks_membrane(n.get_int("cells", Range::closed(1, 100000)),
                                  parse_cell_type(n, "element", 2));
