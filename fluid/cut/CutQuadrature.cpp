@@ -41,11 +41,14 @@ bool invert(CellType lin, const double* Xv, const double* xp, double* xi) {
   for (int i = 0; i < D; ++i) xi[i] = simplex ? 1.0 / (D + 1) : 0.0;
   Vec x;
   Mat J;
+  // Converged when the update is at round-off level of the reference cell (1e-12: the
+  // physical coordinates carry errors of eps |x|, which is ~1e-14 of the cell size on fine
+  // meshes far from the origin, so a stricter test can cycle forever).
   for (int it = 0; it < 30; ++it) {
     vertex_map<D>(lin, Xv, xi, x, J);
     const Vec d = J.partialPivLu().solve(target - x);
     for (int i = 0; i < D; ++i) xi[i] += d[i];
-    if (d.norm() < 1e-14) return true;
+    if (d.norm() < 1e-12) return true;
     if (simplex && it > 0) return true;  // affine: one step is exact
   }
   return false;

@@ -1,0 +1,86 @@
+// A body moving through the fixed mesh: a circle (radius 0.15, 48 segments) translating at
+// U = (1, 0) through fluid at rest in a closed channel (no-slip walls, traction-free outlet),
+// 12 BDF2 steps of dt = 0.02 (the body crosses 3.8 cells). Every step re-cuts the mesh, changes
+// the DOF set and gives the nodes that turn from fictitious to fluid history values
+// (HistoryTransfer). Asserted per step for both methods: Newton converges; the fluid volume is
+// the channel minus the polygon (it moves rigidly) to 1e-12; for the multiplier the mass
+// defect int div u_h is zero to round-off; the speed at the fluid's nodes stays below 1.5 U; the
+// drag opposes the motion after the impulsive start (Nitsche's second step, the first BDF2 one
+// after a backward-Euler start, has drag +0.11 against -6.1 at step 1). And the DOF set
+// changes: nodes ahead of the body leave the fluid, nodes behind it join.
+// Measured (not asserted): max speed in the fluid 1.29 U for the multiplier, 1.04 U for
+// Nitsche; Nitsche's drag settles smoothly (-0.72, -0.77, -0.72, -0.70, ... -0.66), the
+// multiplier's oscillates with the cut position, period 3 steps = one cell (-0.78, -1.11, -0.77,
+// -0.61, -0.98, -0.66, -0.56, -0.88, -0.65): the same sensitivity of its traction to how the
+// interface cuts the cells as the DFG 2D-1 lift (xfem_dfg_long.cpp). Not verified here: the
+// accuracy of the history values (the translating-cylinder drag comparison).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "XfemTestUtil.hpp"
+
+namespace fsci::fluid::xfem {
+namespace {
+
+void moving(const std::string& method) {
+  std::string s =
+      "  mesh: {generator: rectangle, upper: [2, 1], cells: [32, 16], element: quad4}\n";
+  s += "  viscosity: 0.01\n";
+  s += "  time_integration: {scheme: bdf2}\n";
+  s += "  dirichlet:\n    - {boundary: xmin, velocity: [0, 0]}\n";
+  s += "    - {boundary: ymin, velocity: [0, 0]}\n    - {boundary: ymax, velocity: [0, 0]}\n";
+  s += "  embedded:\n    method: " + method + "\n    bodies:\n";
+  s += "      - {name: b, shape: circle, center: [0.5, 0.5], radius: 0.15, segments: 48, "
+       "velocity: [1, 0], force: {}}\n";
+  XfemFluidField f(test::parse(s, 2));
+  const double polygon = 0.5 * 48 * 0.15 * 0.15 * std::sin(2 * M_PI / 48);
+  const double dt = 0.02;
+  std::vector<char> first;
+  for (int n = 0; n < f.mesh().num_nodes(); ++n) first.push_back(f.node_active(n));
+  for (int k = 1; k <= 12; ++k) {
+    auto rep = test::solve_once(f, k * dt, dt);
+    ASSERT_TRUE(rep.converged) << method << " step " << k << ": " << rep.failure;
+    std::map<std::string, double> row;
+    f.monitor(row);
+    EXPECT_NEAR(row["fluid_volume"], 2.0 - polygon, 1e-12) << k;
+    if (method == "lagrange-multiplier") {
+      EXPECT_LT(std::abs(row["mass_defect"]), 1e-12) << k;
+    }
+    // Speed at the nodes in the fluid (outside the body's current circle; the fictitious
+    // nodes of cut cells hold extension values, not the flow).
+    double umax = 0;
+    const auto u = f.nodal_velocity();
+    const double cx = 0.5 + k * dt;
+    for (int n = 0; n < f.mesh().num_nodes(); ++n) {
+      const double* x = f.mesh().node(n);
+      if (!f.node_active(n) || std::hypot(x[0] - cx, x[1] - 0.5) < 0.15) continue;
+      umax = std::max(umax, std::hypot(u[2 * n], u[2 * n + 1]));
+    }
+    EXPECT_LT(umax, 1.5) << k;
+    if (k >= 3) {
+      EXPECT_LT(row["drag"], 0.0) << k;
+    }
+    std::printf("%s step %d: drag %.4f lift %.2e, max |u| %.3f, %d Newton, %g active nodes\n",
+                method.c_str(), k, row["drag"], row["lift"], umax, rep.iterations,
+                row["active_nodes"]);
+  }
+  int joined = 0, left = 0;
+  for (int n = 0; n < f.mesh().num_nodes(); ++n) {
+    joined += !first[n] && f.node_active(n);
+    left += first[n] && !f.node_active(n);
+  }
+  EXPECT_GT(joined, 3);
+  EXPECT_GT(left, 3);
+}
+
+TEST(XfemMovingBody, TranslatingCircleStressMultiplier) {
+  moving("lagrange-multiplier");
+}
+TEST(XfemMovingBody, TranslatingCircleNitsche) {
+  moving("nitsche");
+}
+
+}  // namespace
+}  // namespace fsci::fluid::xfem
