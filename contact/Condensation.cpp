@@ -15,6 +15,16 @@ bool CondensedNode::set_free_basis(const int dofs_in[3], const int eqs[3], const
       nf[nfree] = n[c];
       ++nfree;
     }
+  // The gap row replaces the row of the component the normal is closest to, the tangential rows
+  // those of the others, with u_m built from their axes: every replaced row keeps a large
+  // diagonal entry (UMFPACK's symmetric strategy pivots on the diagonal; a gap row on a
+  // tangential component's diagonal made it fill ~10x more).
+  int big = 0;
+  for (int k = 1; k < nfree; ++k)
+    if (std::abs(nf[k]) > std::abs(nf[big])) big = k;
+  std::swap(eq[0], eq[big]);
+  std::swap(dof[0], dof[big]);
+  std::swap(nf[0], nf[big]);
   nf2 = 0;
   for (int k = 0; k < nfree; ++k) nf2 += nf[k] * nf[k];
   if (nfree == 0 || nf2 < 0.1) return false;

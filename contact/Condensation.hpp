@@ -8,8 +8,9 @@
 //   master rows l  +=  (M_jl / D_j) n_j  (rho_j, s_j)      (the contact force -w M^T z),
 //   slave row 0     =  scale_j (G_j, dG_j/dd)              (the weighted gap constraint, eq. 77),
 //   slave rows 1..  =  u_m . (r_j, J_j)                    (no tangential traction, eq. 78-79),
-// u_m an orthonormal basis of the free components orthogonal to n_f. The system then holds
-// displacements only; it is not symmetric (the gap rows are not the transpose of the force
+// u_m an orthonormal basis of the free components orthogonal to n_f; "row 0" is the row of the
+// component n_f is closest to, so every replaced row keeps a dominant diagonal. The system then
+// holds displacements only; it is not symmetric (the gap rows are not the transpose of the force
 // columns). Inactive nodes keep their rows (z_j = 0, eq. 76).
 //
 // The row operations run column by column over the compressed columns of J that hold slave

@@ -135,14 +135,18 @@ void ContactPair::integrate_values(const MortarOptions& opt, double t) {
   full_D = coverage_data_.D;
 }
 
-bool ContactPair::update_active_set(double min_coverage) {
+bool ContactPair::update_active_set(double min_coverage, int* entered, int* left) {
   bool changed = false;
   for (int j = 0; j < slave.num_nodes(); ++j) {
     const double D = data.D[j];
     eligible[j] = full_D[j] > 0 && D > 0 && D >= min_coverage * full_D[j];
     if (!eligible[j]) z[j] = 0.0;
     const char a = eligible[j] && z[j] - params.c_n * nodal_gap(j) > 0.0;
-    changed = changed || a != active[j];
+    if (a != active[j]) {
+      changed = true;
+      if (a && entered) ++*entered;
+      if (!a && left) ++*left;
+    }
     active[j] = a;
   }
   return changed;

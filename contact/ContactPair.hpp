@@ -42,8 +42,9 @@ struct ContactPair {
   // face size, overlap.
   void search(double margin, std::vector<int>& offsets, std::vector<int>& masters);
   void integrate_values(const MortarOptions& opt, double t);
-  // A_{i} = {j eligible : z_j - c_n g_j > 0}; returns whether the set changed.
-  bool update_active_set(double min_coverage);
+  // A_{i} = {j eligible : z_j - c_n g_j > 0}; returns whether the set changed. Counts the
+  // nodes that entered and left the set in `entered`, `left` (if given).
+  bool update_active_set(double min_coverage, int* entered = nullptr, int* left = nullptr);
   double nodal_gap(int j) const { return data.D[j] != 0 ? data.G[j] / data.D[j] : 0.0; }
   IntegrationInput input(const MortarOptions& opt) const;
   static std::uint64_t key(int s, int m) {

@@ -50,6 +50,15 @@ void MortarContact::setup(const core::NewtonContext& ctx) {
       }
   build_neighbours(ctx.mesh);
   f_committed_.setZero(ctx.dofs.num_dofs());
+  for (const auto& cp : pairs_)
+    core::logger("contact")->info(
+        "{}: slave '{}' ({} {} faces, {} nodes) against {}, c_n = {:.4g}", cp.params.name,
+        cp.params.slave, cp.slave.num_faces(), core::cell_name(cp.slave.type), cp.slave.num_nodes(),
+        cp.plane ? std::string("a rigid plane")
+                 : "'" + cp.master.name + "' (" + std::to_string(cp.master.num_faces()) + " " +
+                       std::string(core::cell_name(cp.master.type)) + " faces" +
+                       (cp.master.rigid() ? ", rigid)" : ")"),
+        cp.params.c_n);
   ready_ = true;
 }
 
@@ -167,20 +176,26 @@ void MortarContact::begin_step(const core::NewtonContext& ctx) {
 void MortarContact::evaluate(const core::NewtonContext& ctx, Eigen::VectorXd& r,
                              core::SparseMatrix* J) {
   setup(ctx);
+  if (ctx.iteration < 0) return;  // a predictor: the bodies alone (see the header)
   update_geometry(ctx);
   const core::DofMap& dofs = ctx.dofs;
   const double w = ctx.weight_new;
   // The active set moves with the Newton iterations (evaluations with a tangent); residual-only
   // evaluations (line-search trials) keep it.
   if (J) changed_ = false;
+  int entered = 0, left = 0;
   for (auto& cp : pairs_) {
     if (J && !cp.candidates_in_pattern())
       throw std::logic_error(
           "MortarContact::evaluate: the tangent pattern lacks contact couplings "
           "(needs_new_pattern() was not honoured)");
     cp.integrate_values(params_.mortar, ctx.time);
-    if (J) changed_ = cp.update_active_set(params_.min_coverage) || changed_;
+    if (J) changed_ = cp.update_active_set(params_.min_coverage, &entered, &left) || changed_;
   }
+  if (J)
+    core::logger("contact")->debug(
+        "iteration {}: {} active nodes (+{} -{}), max penetration {:.3e}, max pressure {:.4g}",
+        ctx.iteration, active_nodes(), entered, left, max_penetration(), max_contact_pressure());
   if (ctx.weight_old != 0.0 && f_committed_.size() == r.size()) r += ctx.weight_old * f_committed_;
 
   std::vector<CondensedNode>& nodes = J ? nodes_ : trial_nodes_;
@@ -261,6 +276,8 @@ void MortarContact::evaluate(const core::NewtonContext& ctx, Eigen::VectorXd& r,
 }
 
 void MortarContact::recover(const core::NewtonContext& ctx, const Eigen::VectorXd& dx) {
+  geometry_valid_ = false;
+  if (ctx.iteration < 0) return;  // a predictor's increment: no multiplier moves
   const core::DofMap& dofs = ctx.dofs;
   if (numbering_version_ != dofs.numbering_version() ||
       static_cast<int>(eq_to_dof_.size()) != dofs.num_equations()) {
@@ -285,7 +302,21 @@ void MortarContact::recover(const core::NewtonContext& ctx, const Eigen::VectorX
     cp.z[nd.node] = z;
   }
   dz_norm_ = std::sqrt(dz2);
-  geometry_valid_ = false;
+}
+
+int MortarContact::num_unknowns() const {
+  // One multiplier per slave node (before the set-up: at least one per pair).
+  if (!ready_) return static_cast<int>(params_.pairs.size());
+  int n = 0;
+  for (const auto& cp : pairs_) n += cp.slave.num_nodes();
+  return n;
+}
+
+double MortarContact::unknowns_norm() const {
+  double s = 0;
+  for (const auto& cp : pairs_)
+    for (double z : cp.z) s += z * z;
+  return std::sqrt(s);
 }
 
 void MortarContact::commit(const core::NewtonContext& ctx) {

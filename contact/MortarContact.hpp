@@ -11,7 +11,10 @@
 //   solves for displacements only; recover() computes z from the increment.
 // The tangent is not symmetric (symmetric() = false: the field picks UMFPACK).
 //
-// Calling order: the field's (core/nonlinear/NewtonContribution.hpp). Results of the last
+// Calling order: the field's (core/nonlinear/NewtonContribution.hpp). A predictor's evaluation
+// (ctx.iteration < 0, the field's linearized response to prescribed increments) gets no contact
+// term and its increment moves no multiplier: the predictor sees the bodies alone, the first
+// Newton iteration then finds the active set from the committed multipliers. Results of the last
 // evaluation (monitor, output) are the state after the last converged step once committed.
 #include <map>
 #include <memory>
@@ -42,7 +45,9 @@ class MortarContact final : public core::NewtonContribution {
   void save(core::Checkpoint& cp, const std::string& prefix) const override;
   void load(const core::Checkpoint& cp, const std::string& prefix) override;
   bool symmetric() const override { return false; }
+  int num_unknowns() const override;
   double unknowns_increment_norm() const override { return dz_norm_; }
+  double unknowns_norm() const override;
   std::vector<std::string> monitor_columns() const override;
   void monitor(std::map<std::string, double>& row) const override;
   void output_fields(const core::NewtonContext& ctx,

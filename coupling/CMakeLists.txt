@@ -1,2 +1,2 @@
 # coupling: the scene builder and drivers that compose the fields a config names.
-fsci_library(coupling DEPS fsci::core fsci::structure fsci::fluid)
+fsci_library(coupling DEPS fsci::core fsci::structure fsci::contact fsci::fluid)

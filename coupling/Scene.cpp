@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/config/SolverConfig.hpp"
+#include "coupling/StructureContact.hpp"
 #include "spdlog/fmt/fmt.h"
 
 namespace fsci::coupling {
@@ -85,9 +86,11 @@ Scene build_scene(const core::Config& config, bool build_fields) {
   const core::ConfigNode fields = root.child("fields");
   const auto names = fields.keys();
   if (names.empty()) fields.error("the scene names no field (structure, fluid)");
-  const auto known = kind_names();
+  auto known = kind_names();
+  known.push_back("contact");
   std::vector<std::pair<const FieldKind*, std::shared_ptr<void>>> parsed;
   for (const auto& name : names) {
+    if (name == "contact") continue;  // joins the structure's Newton loop (StructureContact.hpp)
     const FieldKind* kind = nullptr;
     for (const auto& k : field_kinds())
       if (k.name == name) kind = &k;
@@ -100,6 +103,10 @@ Scene build_scene(const core::Config& config, bool build_fields) {
     }
     parsed.emplace_back(kind, kind->parse(fields.child(name), ctx));
   }
+  std::shared_ptr<void> structure_handle;
+  for (const auto& [kind, handle] : parsed)
+    if (kind->name == "structure") structure_handle = handle;
+  const std::shared_ptr<void> contact = parse_structure_contact(fields, structure_handle, ctx);
   if (parsed.size() > 1 || root.has("coupling")) {
     // The coupling algorithms (Dirichlet-Neumann, monolithic) come in their own issue.
     root.error(parsed.size() > 1 ? "fields" : "coupling",
@@ -110,11 +117,15 @@ Scene build_scene(const core::Config& config, bool build_fields) {
   config.check_unknown_keys();
 
   if (build_fields)
-    for (auto& [kind, handle] : parsed) scene.fields.push_back(kind->build(handle));
+    for (auto& [kind, handle] : parsed) {
+      scene.fields.push_back(kind->build(handle));
+      if (kind->name == "structure") attach_structure_contact(*scene.fields.back(), contact);
+    }
   scene.summary =
       fmt::format("scene '{}', {}D, t in [{:.6g}, {:.6g}], dt = {:.6g}, fields:", scene.name,
                   scene.dimension, scene.time.start, scene.time.end, scene.time.dt);
   for (const auto& [kind, handle] : parsed) scene.summary += " " + kind->name;
+  if (contact) scene.summary += " + contact";
   return scene;
 }
 

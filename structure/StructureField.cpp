@@ -213,6 +213,9 @@ void StructureField::add_contribution(std::shared_ptr<core::NewtonContribution> 
     lp.kind = core::LinearSolverKind::umfpack;
     newton_ = std::make_unique<core::NewtonSolver>(cfg_.newton, core::make_linear_solver(lp),
                                                    "structure.newton");
+    core::logger("structure")
+        ->info("linear solver {}: '{}' makes the tangent unsymmetric",
+               newton_->linear_solver().name(), contributions_.items().back()->name());
   }
 }
 
