@@ -1,5 +1,6 @@
 #pragma once
-// A structure-with-contact scene built from YAML text exactly as `fsci run` builds it (the scene
+// A structure-with-contact scene built from YAML text or a config file exactly as `fsci run`
+// builds it (the scene
 // builder, fields.structure + fields.contact), stepped here so the tests can look at the
 // contact term and the Newton iterations of every step.
 #include <gtest/gtest.h>
@@ -21,8 +22,9 @@ struct ContactRun {
   contact::MortarContact* contact = nullptr;
   std::vector<core::NewtonResult> newton;  // per accepted step
 
-  explicit ContactRun(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
-    const core::Config cfg = core::Config::from_string(yaml, "test.yaml", overrides);
+  explicit ContactRun(const std::string& yaml, const std::vector<std::string>& overrides = {})
+      : ContactRun(core::Config::from_string(yaml, "test.yaml", overrides)) {}
+  explicit ContactRun(const core::Config& cfg) {
     scene = coupling::build_scene(cfg);
     field = dynamic_cast<structure::StructureField*>(scene.fields.at(0).get());
     for (const auto& c : field->contributions().items())
