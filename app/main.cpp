@@ -42,7 +42,10 @@ constexpr const char* kRunHelp =
     "      --restart        continue from the checkpoint in the output folder\n"
     "  -q, --quiet          only warnings and errors on the console\n"
     "  -v, --verbose        also Newton iterations on the console\n"
-    "  -h, --help           this text\n";
+    "  -h, --help           this text\n"
+    "\n"
+    "Ctrl-C (or SIGTERM) finishes the current step, writes a checkpoint and exits 130 (143);\n"
+    "continue with --restart. A second Ctrl-C stops at once.\n";
 
 constexpr const char* kCheckHelp =
     "usage: fsci check SCENE.yaml [--set KEY=VALUE]...\n"

@@ -16,6 +16,7 @@
 #include "core/io/CsvMonitor.hpp"
 #include "core/la/ThreadPools.hpp"
 #include "core/log/Log.hpp"
+#include "core/util/StopSignal.hpp"
 #include "coupling/Scene.hpp"
 #include "spdlog/fmt/fmt.h"
 
@@ -53,6 +54,8 @@ class SceneStepper : public core::TimeStepper {
   void restore() override {
     for (auto& f : scene_.fields) f->reject_step();
   }
+
+  int stop_requested() const override { return core::stop_signal(); }
 
   void accept(int step, double t_new, double dt) override {
     for (auto& f : scene_.fields) f->commit_step();
@@ -142,6 +145,35 @@ void log_resources(std::chrono::steady_clock::time_point start) {
       seconds(ru.ru_utime), seconds(ru.ru_stime), wall, ru.ru_minflt, ru.ru_majflt);
 }
 
+// A word as a POSIX shell reads it back unchanged (quoted only when it needs to be).
+std::string shell_word(const std::string& w) {
+  if (!w.empty() && w.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                        "0123456789_-.,:/=+@%") == std::string::npos)
+    return w;
+  std::string q = "'";
+  for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// A run stopped by SIGINT/SIGTERM: where it stopped, what is on disk, how to continue.
+void report_stop(const core::TimeLoopResult& result, const RunOptions& opt, const fs::path& out) {
+  auto log = core::logger("fsci");
+  const std::string name = core::signal_name(result.stop_signal);
+  const fs::path cp = out / "checkpoint.h5";
+  if (fs::exists(cp)) {
+    std::string again = "fsci run " + shell_word(opt.config) + " --restart";
+    if (!opt.output_dir.empty()) again += " -o " + shell_word(opt.output_dir);
+    for (const auto& o : opt.overrides) again += " --set " + shell_word(o);
+    log->warn(
+        "interrupted by {} after step {} at t = {:.6g}; checkpoint of that step in {}; "
+        "continue with: {}",
+        name, result.last_step, result.last_time, cp.string(), again);
+  } else {
+    log->warn("interrupted by {} before the first step; nothing to continue from", name);
+  }
+  core::flush_logs();
+}
+
 }  // namespace
 
 int run_simulation(const RunOptions& opt) {
@@ -150,6 +182,7 @@ int run_simulation(const RunOptions& opt) {
                                         : core::ConsoleLevel::normal);
   auto log = core::logger("fsci");
   const auto start = std::chrono::steady_clock::now();
+  if (!opt.check_only) core::install_stop_handlers();
   Scene scene;
   core::Config config;
   try {
@@ -158,6 +191,11 @@ int run_simulation(const RunOptions& opt) {
   } catch (const core::InputError& e) {
     std::cerr << e.what() << "\n";
     return 1;
+  }
+  if (const int sig = core::stop_signal(); sig && !opt.check_only) {
+    std::cerr << "fsci: interrupted by " << core::signal_name(sig)
+              << " while setting up the scene; nothing was written\n";
+    return 128 + sig;
   }
   if (opt.check_only) {
     std::cout << opt.config << ": ok — " << scene.summary << "\n";
@@ -219,6 +257,10 @@ int run_simulation(const RunOptions& opt) {
     auto result = core::run_time_loop(tp, stepper, steps_done, t0, "fsci.time");
     if (!result.completed) {
       stepper.write_last_good_state();
+      if (result.stop_signal) {  // SIGINT/SIGTERM: stopped cleanly, not failed
+        report_stop(result, opt, out);
+        return 128 + result.stop_signal;
+      }
       log->error("run failed: {}", result.failure);
       log->error("last good state: step {} at t = {} (written to {})", result.last_step,
                  result.last_time, out.string());

@@ -7,7 +7,8 @@
 //
 // Output folder (default out/<scene>): config.yaml (resolved), run.log, monitor.csv,
 // <field>.xdmf/.h5, checkpoint.h5. A failing run logs where and why, writes the last good state
-// (fields and checkpoint) and returns 2.
+// (fields and checkpoint) and returns 2. SIGINT/SIGTERM (core/util/StopSignal.hpp) stop it after
+// the current step with a checkpoint of that step and return 128 + the signal number.
 #include <string>
 #include <vector>
 

@@ -34,6 +34,12 @@ TimeLoopResult run_time_loop(const TimeLoopParams& p, TimeStepper& stepper, int 
   double t = t_start, dt = p.dt;
   int step = steps_done, consecutive_cuts = 0;
   while (t < p.end - eps) {
+    // A failed step was restored before coming back here, so stopping keeps the last good state.
+    if (const int sig = stepper.stop_requested()) {
+      res.stop_signal = sig;
+      res.failure = "stopped on request after step " + std::to_string(step);
+      return res;
+    }
     double h = std::min(dt, p.end - t);
     if (p.end - t - h < eps) h = p.end - t;
     StepOutcome out = stepper.try_step(step + 1, t, h);

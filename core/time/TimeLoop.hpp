@@ -5,6 +5,8 @@
 // stepper, shrinks dt by `cutback_factor` and tries again, up to `max_cutbacks` times in a row,
 // never below dt_min; after a successful reduced step dt grows back towards the nominal dt.
 // Each accepted step logs a progress line: step, time, iterations, wall time and ETA.
+// Between steps the loop asks the stepper whether to stop (a signal, core/util/StopSignal.hpp):
+// the step in progress is finished, or rolled back if it failed, and no further step starts.
 #include <functional>
 #include <string>
 
@@ -32,6 +34,8 @@ class TimeStepper {
   virtual void restore() = 0;
   // The step is accepted: commit history, write output, monitor, checkpoint.
   virtual void accept(int step, double t_new, double dt) = 0;
+  // Polled before each try: nonzero (the signal number) stops the loop at the last accepted step.
+  virtual int stop_requested() const { return 0; }
 };
 
 struct TimeLoopResult {
@@ -40,6 +44,7 @@ struct TimeLoopResult {
   double last_time = 0;  // time of the last accepted step
   int cutbacks = 0;
   std::string failure;  // where and why it stopped
+  int stop_signal = 0;  // nonzero: stopped on request (TimeStepper::stop_requested) at last_step
 };
 
 // Runs from (first_step - 1, t_start) to params.end. For a restart pass the checkpoint's step
