@@ -30,7 +30,8 @@ constexpr const char* kUsage =
 constexpr const char* kRunHelp =
     "usage: fsci run SCENE.yaml [options]\n"
     "\n"
-    "Runs the scene. Writes to the output folder: config.yaml (the resolved config), run.log,\n"
+    "Runs the scene. The result (last step's monitor values) goes to stdout, progress and\n"
+    "logs to stderr. Writes to the output folder: config.yaml (the resolved config), run.log,\n"
     "monitor.csv (one row per step), <field>.xdmf + .h5 (open the .xdmf in ParaView),\n"
     "checkpoint.h5.\n"
     "\n"
@@ -40,7 +41,7 @@ constexpr const char* kRunHelp =
     "                       --set time.dt=0.005 --set fields.structure.bodies[0].mesh.cells=32\n"
     "                       (repeatable; VALUE is YAML: 3, 1e-6, word, [1, 2])\n"
     "      --restart        continue from the checkpoint in the output folder\n"
-    "  -q, --quiet          only warnings and errors on the console\n"
+    "  -q, --quiet          only warnings, errors and the result on the console\n"
     "  -v, --verbose        also Newton iterations on the console\n"
     "  -h, --help           this text\n"
     "\n"

@@ -267,10 +267,12 @@ int run_simulation(const RunOptions& opt) {
       core::flush_logs();
       return 2;
     }
-    log->info("done: {} steps, t = {}", result.last_step, result.last_time);
     log_resources(start);
+    // The result on stdout (kept by -q; `fsci run x.yaml > result.txt` captures it).
+    core::log_result(fmt::format("done: {} steps, t = {:.6g}", result.last_step, result.last_time));
     if (const std::string m = stepper.last_row_summary(columns); !m.empty())
-      log->info("last step: {} (all steps: {})", m, (out / "monitor.csv").string());
+      core::log_result(
+          fmt::format("last step: {} (all steps: {})", m, (out / "monitor.csv").string()));
   } catch (const core::InputError& e) {
     log->error("{}", e.what());
     core::flush_logs();

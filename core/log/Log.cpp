@@ -1,8 +1,10 @@
 #include "core/log/Log.hpp"
 
 #include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/ringbuffer_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 
+#include <cstdio>
 #include <mutex>
 #include <vector>
 
@@ -13,6 +15,9 @@ struct Registry {
   std::mutex mutex;
   std::shared_ptr<spdlog::sinks::sink> console;
   std::shared_ptr<spdlog::sinks::sink> file;
+  // Until run.log opens: what it would have received (bounded; set-up logs a few dozen lines).
+  std::shared_ptr<spdlog::sinks::ringbuffer_sink_mt> pending;
+  bool file_opened = false;
   std::vector<std::shared_ptr<spdlog::logger>> loggers;
   spdlog::level::level_enum console_level = spdlog::level::info;
 };
@@ -28,7 +33,12 @@ std::vector<spdlog::sink_ptr> current_sinks(Registry& r) {
     r.console->set_level(r.console_level);
   }
   s.push_back(r.console);
+  if (!r.file_opened && !r.pending) {
+    r.pending = std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(4096);
+    r.pending->set_level(spdlog::level::debug);
+  }
   if (r.file) s.push_back(r.file);
+  if (r.pending) s.push_back(r.pending);
   return s;
 }
 void rebind(Registry& r) {
@@ -66,6 +76,11 @@ void log_to_file(const std::string& path, bool append) {
   auto f = std::make_shared<spdlog::sinks::basic_file_sink_mt>(path, !append);
   f->set_pattern("[%Y-%m-%d %H:%M:%S.%e] [%l] %n: %v");
   f->set_level(spdlog::level::debug);
+  if (r.pending) {
+    for (const auto& m : r.pending->last_raw()) f->log(m);
+    r.pending.reset();
+  }
+  r.file_opened = true;
   r.file = f;
   rebind(r);
 }
@@ -74,6 +89,21 @@ void flush_logs() {
   auto& r = registry();
   std::lock_guard lock(r.mutex);
   for (auto& l : r.loggers) l->flush();
+}
+
+void log_result(const std::string& line) {
+  auto& r = registry();
+  std::lock_guard lock(r.mutex);
+  std::fputs(line.c_str(), stdout);
+  std::fputc('\n', stdout);
+  std::fflush(stdout);
+  const spdlog::details::log_msg msg("fsci", spdlog::level::info, line);
+  if (r.file) {
+    r.file->log(msg);
+    r.file->flush();
+  } else if (r.pending) {
+    r.pending->log(msg);
+  }
 }
 
 }  // namespace fsci::core

@@ -4,13 +4,17 @@
 #include <cmath>
 
 #include "core/log/Log.hpp"
+#include "spdlog/fmt/fmt.h"
 
 namespace fsci::core {
 
 namespace {
+// Wall times with two or three significant digits: "0.0042 s", "3.1 s", "2m05s", "1h07m".
 std::string format_seconds(double s) {
   char buf[64];
-  if (s < 60)
+  if (s < 1)
+    std::snprintf(buf, sizeof buf, "%.2g s", s);
+  else if (s < 60)
     std::snprintf(buf, sizeof buf, "%.1f s", s);
   else if (s < 3600)
     std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
@@ -47,8 +51,8 @@ TimeLoopResult run_time_loop(const TimeLoopParams& p, TimeStepper& stepper, int 
       stepper.restore();
       const double h_new = h * p.cutback_factor;
       if (consecutive_cuts >= p.max_cutbacks || h_new < p.dt_min) {
-        res.failure = "step " + std::to_string(step + 1) + " from t = " + std::to_string(t) +
-                      " with dt = " + std::to_string(h) + " failed: " + out.failure;
+        res.failure = fmt::format("step {} from t = {:.6g} with dt = {:.6g} failed: {}", step + 1,
+                                  t, h, out.failure);
         if (p.max_cutbacks > 0)
           res.failure += " (after " + std::to_string(consecutive_cuts) + " cut-backs)";
         log->error("{}", res.failure);
@@ -71,9 +75,12 @@ TimeLoopResult run_time_loop(const TimeLoopParams& p, TimeStepper& stepper, int 
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     const double done = (t - t_start) / span;
-    const double eta = done > 0 ? wall * (1 - done) / done : 0;
-    log->info("step {:5d}  t = {:<10.6g} iterations {:3d}  wall {}  ETA {}", step, t,
-              out.iterations, format_seconds(wall), format_seconds(eta));
+    // The last step says "done", not "ETA 0.0 s".
+    const bool last = !(t < p.end - eps);
+    const std::string eta =
+        last ? "done" : "ETA " + format_seconds(done > 0 ? wall * (1 - done) / done : 0);
+    log->info("step {:5d}  t = {:<10.6g} iterations {:3d}  wall {}  {}", step, t, out.iterations,
+              format_seconds(wall), eta);
   }
   res.completed = true;
   return res;
