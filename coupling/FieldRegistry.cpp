@@ -3,6 +3,10 @@
 #include <optional>
 
 #include "coupling/Scene.hpp"
+
+#include <algorithm>
+
+#include "core/mesh/MeshFromConfig.hpp"
 #include "fluid/FluidFieldFactory.hpp"
 #include "fluid/xfem/XfemConfig.hpp"
 #include "fluid/xfem/XfemFluidField.hpp"
@@ -19,6 +23,33 @@ struct FluidChoice {
   std::optional<fluid::xfem::XfemConfig> xfem;
 };
 
+// The memory class of a linear solver: its factor is a Cholesky, an LU or an ILUT.
+core::SolverMemory solver_memory(const core::LinearSolverParams& p, bool given) {
+  if (!given) return core::SolverMemory::direct_lu;  // the field picks CHOLMOD or UMFPACK
+  switch (p.kind) {
+    case core::LinearSolverKind::cholmod:
+      return core::SolverMemory::direct_cholesky;
+    case core::LinearSolverKind::umfpack:
+    case core::LinearSolverKind::klu:
+    case core::LinearSolverKind::sparse_lu:
+      return core::SolverMemory::direct_lu;
+    default:
+      return core::SolverMemory::iterative;
+  }
+}
+
+// The preconditioner's fill per matrix nonzero: CG's incomplete Cholesky keeps the pattern,
+// BiCGSTAB's and GMRES's ILUT up to ilut_fill_factor times it.
+int preconditioner_fill(const core::LinearSolverParams& p) {
+  return p.kind == core::LinearSolverKind::cg ? 1 : p.ilut_fill_factor;
+}
+
+core::MemoryEstimate field_memory(const core::MeshSize& mesh, int components,
+                                  const core::LinearSolverParams& p, bool given) {
+  return core::estimate_field_memory(mesh, components, solver_memory(p, given),
+                                     p.gmres_restart + 10, preconditioner_fill(p));
+}
+
 }  // namespace
 
 const std::vector<FieldKind>& field_kinds() {
@@ -33,6 +64,19 @@ const std::vector<FieldKind>& field_kinds() {
                  [](std::shared_ptr<void> p) -> std::unique_ptr<core::Field> {
                    return structure::make_structure_field(
                        std::move(*std::static_pointer_cast<structure::StructureConfig>(p)));
+                 },
+                 [](const std::shared_ptr<void>& p) {
+                   // One solve over all bodies: the sizes add, the fill is that of the sum.
+                   const auto& c = *std::static_pointer_cast<structure::StructureConfig>(p);
+                   core::MeshSize all;
+                   for (const auto& b : c.bodies) {
+                     const core::MeshSize m = core::mesh_size(b.mesh);
+                     all.dim = m.dim;
+                     all.nodes_per_cell = std::max(all.nodes_per_cell, m.nodes_per_cell);
+                     all.nodes += m.nodes;
+                     all.cells += m.cells;
+                   }
+                   return field_memory(all, c.dim, c.linear, c.linear_solver_given);
                  }});
     k.push_back({"fluid",
                  [](const core::ConfigNode& n, const core::FieldContext& ctx) {
@@ -48,6 +92,14 @@ const std::vector<FieldKind>& field_kinds() {
                    if (c.xfem)
                      return std::make_unique<fluid::xfem::XfemFluidField>(std::move(*c.xfem));
                    return fluid::make_fluid_field(std::move(*c.body_fitted));
+                 },
+                 [](const std::shared_ptr<void>& p) {
+                   // Velocity and pressure at every node (an upper bound for Taylor-Hood). The
+                   // XFEM fluid has no estimate yet.
+                   const auto& c = *std::static_pointer_cast<FluidChoice>(p);
+                   if (!c.body_fitted) return core::MemoryEstimate{};
+                   const auto& f = *c.body_fitted;
+                   return field_memory(core::mesh_size(f.mesh), f.dim + 1, f.linear, true);
                  }});
     return k;
   }();

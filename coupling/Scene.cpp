@@ -116,6 +116,19 @@ Scene build_scene(const core::Config& config, bool build_fields) {
   // Before any work: every key in the file must have been asked for.
   config.check_unknown_keys();
 
+  // Before anything large is allocated: will the fields fit in memory?
+  for (const auto& [kind, handle] : parsed)
+    if (kind->estimate) scene.memory += kind->estimate(handle);
+  scene.available_memory = core::available_memory_bytes();
+  if (scene.available_memory > 0 && scene.memory.total() > scene.available_memory)
+    root.error("fields",
+               "this scene needs about " + scene.memory.describe() + " and " +
+                   core::format_bytes(scene.available_memory) +
+                   " are available; give a coarser mesh (fewer cells, a lower element order) or "
+                   "an iterative linear solver, whose preconditioner is smaller than a direct "
+                   "factor (solver: {linear: {type: cg}} for a symmetric structure, {type: "
+                   "gmres, ilut_fill_factor: 2} otherwise)");
+
   if (build_fields)
     for (auto& [kind, handle] : parsed) {
       scene.fields.push_back(kind->build(handle));
@@ -126,6 +139,11 @@ Scene build_scene(const core::Config& config, bool build_fields) {
                   scene.dimension, scene.time.start, scene.time.end, scene.time.dt);
   for (const auto& [kind, handle] : parsed) scene.summary += " " + kind->name;
   if (contact) scene.summary += " + contact";
+  if (scene.memory.total() > 0)
+    scene.summary += "; memory estimate " + scene.memory.describe() +
+                     (scene.available_memory > 0
+                          ? " of " + core::format_bytes(scene.available_memory) + " available"
+                          : "");
   return scene;
 }
 

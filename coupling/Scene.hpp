@@ -13,6 +13,7 @@
 #include "core/field/FieldContext.hpp"
 #include "core/la/ThreadPlan.hpp"
 #include "core/time/TimeLoop.hpp"
+#include "core/util/MemoryEstimate.hpp"
 
 namespace fsci::coupling {
 
@@ -29,11 +30,15 @@ struct Scene {
   OutputParams output;
   core::ThreadRequest threads;  // solver.threads (the run applies it before the first step)
   std::vector<std::unique_ptr<core::Field>> fields;
-  std::string summary;  // one paragraph for `fsci check` and run.log
+  std::string summary;          // one paragraph for `fsci check` and run.log
+  core::MemoryEstimate memory;  // of all fields, before they are built
+  double available_memory = 0;  // bytes (0: unknown)
 };
 
-// Parses and validates everything (throws core::InputError); then, if `build_fields`, builds the
-// fields (`fsci check` stops after validation).
+// Parses and validates everything (throws core::InputError); estimates the memory the fields
+// will need and rejects a scene that does not fit in the available memory (an InputError at
+// `fields` with the estimate and a remedy); then, if `build_fields`, builds the fields
+// (`fsci check` stops after validation).
 Scene build_scene(const core::Config& config, bool build_fields = true);
 
 // The registry of field kinds: a parse phase (all InputErrors) and a build phase per kind.
@@ -43,6 +48,9 @@ struct FieldKind {
   // Parses the section; returns an opaque handle that build() turns into the field.
   std::function<std::shared_ptr<void>(const core::ConfigNode&, const core::FieldContext&)> parse;
   std::function<std::unique_ptr<core::Field>(std::shared_ptr<void>)> build;
+  // The memory the field will need, from its parsed section (meshes, unknowns, solver); may be
+  // empty for kinds without an estimate.
+  std::function<core::MemoryEstimate(const std::shared_ptr<void>&)> estimate;
 };
 const std::vector<FieldKind>& field_kinds();
 

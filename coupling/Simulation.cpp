@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -191,6 +192,10 @@ int run_simulation(const RunOptions& opt) {
   } catch (const core::InputError& e) {
     std::cerr << e.what() << "\n";
     return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory while reading the scene and building its meshes; give a "
+                 "coarser mesh\n";
+    return 2;
   }
   if (const int sig = core::stop_signal(); sig && !opt.check_only) {
     std::cerr << "fsci: interrupted by " << core::signal_name(sig)
@@ -277,6 +282,18 @@ int run_simulation(const RunOptions& opt) {
     log->error("{}", e.what());
     core::flush_logs();
     return 1;
+  } catch (const std::bad_alloc&) {
+    // The estimate let the run start, yet an allocation failed (the machine's other work, or
+    // a factor that filled more than estimated).
+    log->error(
+        "run failed: out of memory (the estimate was {}{}); give a coarser mesh or an "
+        "iterative linear solver (solver: {{linear: {{type: cg}}}} or {{type: gmres}})",
+        scene.memory.describe(),
+        scene.available_memory > 0
+            ? " of " + core::format_bytes(scene.available_memory) + " available"
+            : "");
+    core::flush_logs();
+    return 2;
   } catch (const std::exception& e) {
     log->error("run failed: {}", e.what());
     core::flush_logs();

@@ -1,6 +1,7 @@
 #include "core/mesh/MeshFromConfig.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <stdexcept>
@@ -10,6 +11,7 @@
 #include "core/mesh/generators/Shapes.hpp"
 #include "core/mesh/generators/SizedGrid.hpp"
 #include "core/mesh/generators/Structured.hpp"
+#include "core/util/MemoryEstimate.hpp"
 
 namespace fsci::core {
 
@@ -28,6 +30,25 @@ std::array<double, 3> vec3(const std::vector<double>& v) {
   return a;
 }
 
+// Before a generator allocates: a mesh whose smallest run (its mesh, vectors and matrix with
+// `dim` unknowns per node, before any factorization) cannot fit in the available memory is an
+// input error at `key`, not a std::bad_alloc later. `grid_cells` may be approximate (low).
+void check_mesh_fits(const ConfigNode& n, const std::string& key, double grid_cells, int dim,
+                     CellType type) {
+  const MeshSize m = predicted_mesh_size(grid_cells, dim, cell_num_nodes(type));
+  MemoryEstimate e = estimate_field_memory(m, dim, SolverMemory::iterative, 0, 0);
+  e.factor = 0;
+  e.factor_nonzeros = 0;
+  const double available = available_memory_bytes();
+  if (available <= 0 || e.total() <= available) return;
+  char cells[32];
+  std::snprintf(cells, sizeof cells, "%.3g", m.cells);
+  n.error(key, std::string("this mesh has about ") + cells + " " + std::string(cell_name(type)) +
+                   " cells; a run on it needs at least " + e.describe() +
+                   " before any factorization, and " + format_bytes(available) +
+                   " are available; give fewer cells (or a coarser element)");
+}
+
 }  // namespace
 
 CellType parse_cell_type(const ConfigNode& node, const std::string& key, int dimension) {
@@ -43,6 +64,15 @@ CellType parse_cell_type(const ConfigNode& node, const std::string& key, int dim
   CellType t{};
   cell_type_from_name(w, t);
   return t;
+}
+
+MeshSize mesh_size(const Mesh& mesh) {
+  MeshSize m;
+  m.dim = mesh.dim;
+  m.nodes = mesh.num_nodes();
+  m.cells = mesh.num_cells();
+  m.nodes_per_cell = mesh.blocks.empty() ? 0 : mesh.blocks.front().nodes_per_cell();
+  return m;
 }
 
 Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_dir) {
@@ -73,9 +103,10 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       auto gr = n.get_numbers("grading", {1.0, 1.0}, 2, Range::positive());
       const int k = n.get_int("refine", 1, Range::closed(1, 1000));
       if (hi[0] <= lo[0] || hi[1] <= lo[1]) n.error("upper", "upper corner must exceed lower");
+      const CellType type = parse_cell_type(n, "element", 2);
+      check_mesh_fits(n, "cells", double(k) * k * c[0] * c[1], 2, type);
       mesh = make_rectangle(lo[0], lo[1], hi[0], hi[1], k * static_cast<int>(c[0]),
-                            k * static_cast<int>(c[1]), parse_cell_type(n, "element", 2), gr[0],
-                            gr[1]);
+                            k * static_cast<int>(c[1]), type, gr[0], gr[1]);
     } else if (g == "box") {
       auto lo = n.get_numbers("lower", {0.0, 0.0, 0.0}, 3);
       auto hi = n.get_numbers("upper", {1.0, 1.0, 1.0}, 3);
@@ -84,10 +115,12 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       const int k = n.get_int("refine", 1, Range::closed(1, 1000));
       for (int i = 0; i < 3; ++i)
         if (hi[i] <= lo[i]) n.error("upper", "upper corner must exceed lower");
+      const CellType type = parse_cell_type(n, "element", 3);
+      check_mesh_fits(n, "cells", double(k) * k * k * c[0] * c[1] * c[2], 3, type);
       mesh = make_box(
           vec3(lo), vec3(hi),
           {k * static_cast<int>(c[0]), k * static_cast<int>(c[1]), k * static_cast<int>(c[2])},
-          parse_cell_type(n, "element", 3), vec3(gr));
+          type, vec3(gr));
     } else if (g == "quarter-disk" || g == "half-disk" || g == "sphere-octant" ||
                g == "half-cylinder") {
       RoundBodyParams p;
@@ -98,12 +131,17 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       p.core = n.get_number("core", 0.5, Range{0.0, 1.0, true, true});
       p.type = parse_cell_type(n, "element", dim, dim == 2 ? CellType::quad4 : CellType::hex8);
       p.half = g == "half-disk";
+      // About cells^2 (cells^3 for the octant) cells; the cylinder adds its length.
+      const double per_section =
+          double(p.cells) * p.cells * (dim == 3 && g == "sphere-octant" ? p.cells : 1);
+      if (g != "half-cylinder") check_mesh_fits(n, "cells", per_section, dim, p.type);
       try {
         if (g == "sphere-octant") {
           mesh = make_sphere_octant(p);
         } else if (g == "half-cylinder") {
           const double length = n.get_number("length", Range::positive());
           const int cl = n.get_int("cells_length", Range::closed(1, 10000));
+          check_mesh_fits(n, "cells_length", per_section * cl, dim, p.type);
           mesh = make_half_cylinder(p, length, cl);
         } else {
           mesh = make_disk_segment(p);
@@ -141,8 +179,10 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       else
         mesh = make_sized_box(vec3(lo), vec3(hi), knots, t);
     } else if (g == "cooks-membrane") {
-      mesh = make_cooks_membrane(n.get_int("cells", Range::closed(1, 100000)),
-                                 parse_cell_type(n, "element", 2));
+      const int cells = n.get_int("cells", Range::closed(1, 100000));
+      const CellType type = parse_cell_type(n, "element", 2);
+      check_mesh_fits(n, "cells", double(cells) * cells, 2, type);
+      mesh = make_cooks_membrane(cells, type);
     } else if (g == "hollow-square") {
       HollowSquareParams p;
       auto c = n.get_numbers("center", {0.0, 0.0}, 2);
@@ -158,6 +198,8 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       if (2 * p.thickness >= p.side) n.error("thickness", "wall thickness must be < side / 2");
       if (2 * p.corner_radius > p.side)
         n.error("corner_radius", "corner radius must be <= side / 2");
+      check_mesh_fits(n, "cells_along_side", 4.0 * p.cells_along_side * p.cells_through_thickness,
+                      2, p.type);
       mesh = make_hollow_square(p);
     } else if (g == "torus") {
       TorusParams p;
@@ -175,6 +217,8 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       p.rotation_axis = vec3(n.get_numbers("rotation_axis", {0.0, 1.0, 0.0}, 3));
       p.rotation_angle = n.get_number("rotation_degrees", 0.0) * std::numbers::pi / 180.0;
       p.type = parse_cell_type(n, "element", 3, p.type);
+      check_mesh_fits(n, "cells_around",
+                      double(p.cells_around) * p.cells_around_tube * p.cells_radial, 3, p.type);
       mesh = make_torus(p);
     } else {  // dfg-channel
       DfgChannelParams p;
@@ -185,6 +229,10 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       p.outflow_coarsening =
           n.get_number("outflow_coarsening", p.outflow_coarsening, Range::closed(1, 1000));
       p.type = parse_cell_type(n, "element", 2, p.type);
+      // About 1250 cells at level 0, times 4 a level (s^2 with s = cells_per_quarter / 10).
+      const double s = p.cells_per_quarter > 0 ? p.cells_per_quarter / 10.0 : double(1 << p.level);
+      check_mesh_fits(n, p.cells_per_quarter > 0 ? "cells_per_quarter" : "level", 1250 * s * s, 2,
+                      p.type);
       mesh = make_dfg_channel(p);
     }
   }

@@ -19,15 +19,21 @@
 //   translate: [dx, dy, dz]                  # optional, applied after generation
 //
 // Errors (unknown generator, wrong element for the dimension, a file that does not read, an
-// inverted cell) are InputErrors at the `mesh` key.
+// inverted cell) are InputErrors at the `mesh` key. A generated mesh whose smallest run would
+// not fit in the available memory (core/util/MemoryEstimate.hpp) is rejected at its cell count
+// before it is generated.
 #include <string>
 
 #include "core/config/Config.hpp"
 #include "core/mesh/Mesh.hpp"
+#include "core/util/MemoryEstimate.hpp"
 
 namespace fsci::core {
 
 Mesh mesh_from_config(const ConfigNode& mesh_node, int dimension, const std::string& config_dir);
+
+// The sizes of a built mesh, for the memory estimate (the first block's cell type).
+MeshSize mesh_size(const Mesh& mesh);
 
 // Element words of the config ("quad9", "hex8", ...) checked against the dimension.
 CellType parse_cell_type(const ConfigNode& node, const std::string& key, int dimension);
