@@ -85,6 +85,7 @@ class SceneStepper : public core::TimeStepper {
     cp.step = step;
     cp.time = t;
     cp.dt = dt;
+    cp.strings["scene"] = scene_.name;  // a --restart of another scene is refused
     for (auto& f : scene_.fields) f->save(cp);
     cp.write((fs::path(out_dir_) / "checkpoint.h5").string());
     checkpoint_step_ = step;
@@ -223,6 +224,30 @@ int run_simulation(const RunOptions& opt) {
       std::cerr << "error: --restart: cannot read " << cp_path.string() << ": " << e.what() << "\n";
       return 1;
     }
+    // Before anything in the folder is overwritten: is it this scene's checkpoint?
+    if (const auto it = cp.strings.find("scene");
+        it != cp.strings.end() && it->second != scene.name) {
+      std::cerr << "error: --restart: " << cp_path.string() << " is a checkpoint of scene '"
+                << it->second << "', not of '" << scene.name
+                << "'; restart from that scene's config, or give this one its own --output\n";
+      return 1;
+    }
+    try {
+      for (auto& f : scene.fields) f->load(cp);
+    } catch (const std::exception& e) {
+      std::cerr << "error: --restart: " << cp_path.string() << " does not fit this scene's fields ("
+                << e.what() << "); was the mesh or an element changed since it was written?\n";
+      return 1;
+    }
+    const double end = scene.time.end;
+    if (cp.time >= end - 1e-12 * std::max(1.0, std::abs(end))) {
+      std::cerr << "fsci: --restart: the checkpoint is at step " << cp.step
+                << ", t = " << fmt::format("{:.6g}", cp.time) << ", the end time of the scene ("
+                << fmt::format("{:.6g}", end)
+                << "); nothing left to run (raise time.end to continue, e.g. --set time.end="
+                << fmt::format("{:.6g}", 2 * end - scene.time.start) << ")\n";
+      return 0;
+    }
   }
   std::error_code ec;
   fs::create_directories(out, ec);
@@ -247,7 +272,6 @@ int run_simulation(const RunOptions& opt) {
     double t0 = scene.time.start;
     core::TimeLoopParams tp = scene.time;
     if (opt.restart) {
-      for (auto& f : scene.fields) f->load(cp);
       steps_done = cp.step;
       t0 = cp.time;
       log->info("restarting from step {} at t = {} ({})", cp.step, cp.time, cp_path.string());

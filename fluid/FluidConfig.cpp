@@ -116,9 +116,8 @@ FluidConfig parse_fluid_config(const ConfigNode& node, const core::FieldContext&
   c.mesh = core::mesh_from_config(node.child("mesh"), dim, ctx.config_dir);
 
   c.density = node.get_number("density", 1.0, core::Range::positive());
-  const bool has_nu =
-      node.one_of({"viscosity", "dynamic_viscosity"}, true, " (kinematic nu or dynamic mu)") ==
-      "viscosity";
+  const bool has_nu = node.one_of({"viscosity", "dynamic_viscosity"}, true,
+                                  " (kinematic nu or dynamic mu)") == "viscosity";
   c.viscosity = has_nu ? c.density * node.get_number("viscosity", core::Range::positive())
                        : node.get_number("dynamic_viscosity", core::Range::positive());
 
@@ -215,6 +214,11 @@ FluidConfig parse_fluid_config(const ConfigNode& node, const core::FieldContext&
   }
   if (auto pf = node.optional_child("pressure_fix")) {
     c.pressure_fix_position = position3(*pf, "position", dim);
+    // The nearest pressure node of a point outside the fluid is some boundary node: say so.
+    if (!core::PointLocator(c.mesh, 1e-8).locate(*c.pressure_fix_position))
+      pf->error("position",
+                "the point lies outside the fluid mesh; give a point inside the fluid (the "
+                "pressure is fixed at the pressure node nearest to it)");
     if (pf->has("value")) c.pressure_fix_value = keyed_expression(*pf, "value", consts);
   }
 

@@ -165,6 +165,8 @@ namespace {
 
 // --- typed checks of one value --------------------------------------------------------------
 
+constexpr double kMaxMagnitude = 1e100;
+
 double check_number(const YAML::Node& v, const std::string& path, const SourceLocation& loc,
                     const Range& range) {
   if (!v.IsScalar()) fail(loc, path, "expected a number, got " + describe(v));
@@ -175,6 +177,13 @@ double check_number(const YAML::Node& v, const std::string& path, const SourceLo
   double d = 0;
   if (!parse_double(s, d)) fail(loc, path, "expected a number, got " + quote(s));
   if (!std::isfinite(d)) fail(loc, path, "expected a finite number, got " + quote(s));
+  // No input needs more; products of larger values overflow (E = 1e308 made the stiffness
+  // matrix infinite and the solver report a "singular matrix" instead of naming the input).
+  if (std::abs(d) > kMaxMagnitude)
+    fail(loc, path,
+         "got " + s +
+             "; values beyond 1e100 in magnitude are not accepted (products of such "
+             "values overflow double precision); give the value in other units");
   if (!range.contains(d)) fail(loc, path, "must be " + range.describe() + ", got " + s);
   return d;
 }

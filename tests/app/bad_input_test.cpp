@@ -89,6 +89,9 @@ TEST(BadInput, TimeGridGuards) {
   // Accepted before and then ran forever.
   auto r = run_app("check '" + kCook + "' --set 'time={end: 1e308, dt: 1e-300}'", d);
   EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("values beyond 1e100 in magnitude are not accepted"));
+  r = run_app("check '" + kCook + "' --set 'time={end: 1e90, dt: 1e-90}'", d);
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.err, HasSubstr("at most 1e9 steps are allowed"));
   r = run_app("check '" + kCook + "' --set time.dt=1e-10", d);
   EXPECT_EQ(r.exit_code, 1);
