@@ -35,7 +35,9 @@ else()
   message(STATUS "Gmsh API not found: gmsh-based tests are skipped")
 endif()
 
-# CGAL is header-only and slow to compile: only the geometry sources include it.
+# CGAL is header-only and slow to compile: only a few translation units include it (the exact
+# predicates of contact/ and fluid/cut/, contact's box-search baseline); their folders' CMake
+# files give those units CGAL's flags.
 find_package(CGAL 5.5 QUIET)
 
 if(FSCI_BUILD_TESTS)

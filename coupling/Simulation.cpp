@@ -269,12 +269,15 @@ int run_simulation(const RunOptions& opt) {
     columns.push_back("wall_time");
 
     int steps_done = 0;
-    double t0 = scene.time.start;
+    double t0 = scene.time.start, dt_start = 0.0;
     core::TimeLoopParams tp = scene.time;
     if (opt.restart) {
       steps_done = cp.step;
       t0 = cp.time;
-      log->info("restarting from step {} at t = {} ({})", cp.step, cp.time, cp_path.string());
+      // A run that was cut back continues with the step it would have taken next.
+      dt_start = core::next_dt(tp, cp.dt);
+      log->info("restarting from step {} at t = {} with dt = {} ({})", cp.step, cp.time, dt_start,
+                cp_path.string());
     }
     for (auto& f : scene.fields) f->open_output(out.string(), opt.restart, t0);
     core::CsvMonitor monitor((out / "monitor.csv").string(), columns,
@@ -283,7 +286,7 @@ int run_simulation(const RunOptions& opt) {
     if (!opt.restart && scene.output.write_fields)
       for (auto& f : scene.fields) f->write_output(t0);  // the initial state
 
-    auto result = core::run_time_loop(tp, stepper, steps_done, t0, "fsci.time");
+    auto result = core::run_time_loop(tp, stepper, steps_done, t0, "fsci.time", dt_start);
     if (!result.completed) {
       stepper.write_last_good_state();
       if (result.stop_signal) {  // SIGINT/SIGTERM: stopped cleanly, not failed

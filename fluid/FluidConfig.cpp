@@ -200,6 +200,45 @@ FluidConfig parse_fluid_config(const ConfigNode& node, const core::FieldContext&
         if (bc.value[i]) fixed[n][i] = 1;
     c.dirichlet.push_back(std::move(bc));
   }
+  // The coupling interface: face sets by name (one or a list), all of one face type.
+  if (node.has("interface")) {
+    const YAML::Node v = node.yaml()["interface"];
+    std::vector<std::pair<std::string, core::SourceLocation>> names;
+    if (v.IsScalar()) {
+      names.emplace_back(node.get_string("interface"), node.location("interface"));
+    } else {
+      const auto items = node.sequence("interface");
+      if (items.empty()) node.error("interface", "list at least one face set");
+      for (const auto& el : items) names.emplace_back(el.as_string(), el.location());
+    }
+    for (const auto& [name, where] : names) {
+      const core::CellBlock* fs = c.mesh.find_face_set(name);
+      if (!fs) {
+        std::vector<std::string> all;
+        for (const auto& [k, b] : c.mesh.face_sets) all.push_back(k);
+        const std::string hint = core::closest_match(name, all);
+        throw core::InputError(where, "interface '" + name +
+                                          "' is not a face set of the fluid mesh; face sets: " +
+                                          c.mesh.face_set_names() +
+                                          (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+      }
+      if (std::find(c.interface.begin(), c.interface.end(), name) != c.interface.end())
+        throw core::InputError(where, "face set '" + name + "' listed twice");
+      if (!c.interface.empty() && fs->type != c.mesh.find_face_set(c.interface[0])->type)
+        throw core::InputError(
+            where, "the interface face sets must have one face type; '" + name + "' has " +
+                       std::string(core::cell_name(fs->type)) + ", '" + c.interface[0] + "' " +
+                       std::string(core::cell_name(c.mesh.find_face_set(c.interface[0])->type)));
+      c.interface.push_back(name);
+      const auto nodes = c.mesh.face_set_nodes(name);
+      c.interface_nodes.insert(c.interface_nodes.end(), nodes.begin(), nodes.end());
+    }
+    std::sort(c.interface_nodes.begin(), c.interface_nodes.end());
+    c.interface_nodes.erase(std::unique(c.interface_nodes.begin(), c.interface_nodes.end()),
+                            c.interface_nodes.end());
+    for (int n : c.interface_nodes)
+      for (int i = 0; i < dim; ++i) fixed[n][i] = 1;
+  }
   for (const auto& d : node.sequence("traction")) {
     TractionCondition bc;
     bc.boundary = d.get_string("boundary");
@@ -239,8 +278,8 @@ FluidConfig parse_fluid_config(const ConfigNode& node, const core::FieldContext&
                   "forces are the reaction forces of a Dirichlet boundary, but "
                   "boundary '" +
                       m.boundary +
-                      "' has velocity components that no "
-                      "dirichlet entry prescribes");
+                      "' has velocity components that neither a "
+                      "dirichlet entry nor the interface prescribes");
     if (!names.insert(m.prefix).second)
       f.error("prefix", "two force monitors with the same prefix '" + m.prefix + "'");
     c.forces.push_back(std::move(m));

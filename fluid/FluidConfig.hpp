@@ -75,6 +75,11 @@ struct FluidConfig {
   std::optional<std::array<double, 3>> pressure_fix_position;
   core::Expression pressure_fix_value;
 
+  // The coupling surface: face sets whose velocity is Dirichlet data given by solve_step's
+  // input (zero until given); solve_step returns the consistent nodal forces on their nodes.
+  std::vector<std::string> interface;
+  std::vector<int> interface_nodes;  // sorted, unique
+
   std::vector<ForceMonitor> forces;
   std::vector<PointMonitor> points;
   std::vector<std::string> output_fields = {"velocity", "pressure"};

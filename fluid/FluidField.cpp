@@ -39,6 +39,25 @@ class FluidField::System : public core::NewtonSystem {
   FluidField& f_;
 };
 
+namespace {
+
+// Every cell (block, cell) with a node among `nodes`.
+std::vector<std::pair<int, int>> touching_cells(const core::Mesh& mesh,
+                                                const std::vector<int>& nodes) {
+  std::vector<char> on(mesh.num_nodes(), 0);
+  for (int n : nodes) on[n] = 1;
+  std::vector<std::pair<int, int>> cells;
+  for (int b = 0; b < static_cast<int>(mesh.blocks.size()); ++b)
+    for (int c = 0; c < mesh.blocks[b].num_cells(); ++c) {
+      bool touch = false;
+      for (int n : mesh.blocks[b].cell(c)) touch = touch || on[n];
+      if (touch) cells.emplace_back(b, c);
+    }
+  return cells;
+}
+
+}  // namespace
+
 FluidField::FluidField(FluidConfig config) : cfg_(std::move(config)) {
   const core::Mesh& mesh = cfg_.mesh;
   const int dim = cfg_.dim;
@@ -82,6 +101,19 @@ FluidField::FluidField(FluidConfig config) : cfg_(std::move(config)) {
       bc_dofs_.push_back({d, owner_node[d], owner[d]});
       prescribed[d] = 1;
     }
+  // The interface: its velocity DOFs are Dirichlet data of the coupling.
+  if (!cfg_.interface.empty()) {
+    surface_ = core::make_interface_surface(mesh, cfg_.interface, cfg_.interface);
+    iface_velocity_ = Eigen::Matrix3Xd::Zero(3, surface_.num_nodes());
+    for (int k = 0; k < surface_.num_nodes(); ++k)
+      for (int i = 0; i < dim; ++i) {
+        const int d = dofs_.dof(0, surface_.nodes[k], i);
+        if (d < 0 || owner[d]) continue;
+        dofs_.constrain(d);
+        iface_dofs_.push_back({d, k, i});
+        prescribed[d] = 1;
+      }
+  }
   if (cfg_.static_condensation) {
     condensation_ = std::make_unique<StaticCondensation>(mesh, dofs_, prescribed);
     if (condensation_->empty()) condensation_.reset();
@@ -124,19 +156,9 @@ FluidField::FluidField(FluidConfig config) : cfg_(std::move(config)) {
     }
   }
 
-  // Reaction-force cells: every cell with a node on the monitored boundary.
-  for (const auto& fm : cfg_.forces) {
-    std::vector<char> on(mesh.num_nodes(), 0);
-    for (int n : fm.nodes) on[n] = 1;
-    std::vector<std::pair<int, int>> cells;
-    for (int b = 0; b < static_cast<int>(mesh.blocks.size()); ++b)
-      for (int c = 0; c < mesh.blocks[b].num_cells(); ++c) {
-        bool touch = false;
-        for (int n : mesh.blocks[b].cell(c)) touch = touch || on[n];
-        if (touch) cells.emplace_back(b, c);
-      }
-    force_cells_.push_back(std::move(cells));
-  }
+  // Reaction-force cells: every cell with a node on the monitored boundary (or interface).
+  for (const auto& fm : cfg_.forces) force_cells_.push_back(touching_cells(mesh, fm.nodes));
+  iface_cells_ = touching_cells(mesh, surface_.nodes);
   forces_.assign(cfg_.forces.size(), {0, 0, 0});
   if (!cfg_.points.empty()) locator_ = std::make_unique<core::PointLocator>(mesh, 1e-8);
   point_values_.assign(cfg_.points.size(), std::numeric_limits<double>::quiet_NaN());
@@ -154,6 +176,7 @@ FluidField::FluidField(FluidConfig config) : cfg_(std::move(config)) {
     if (d >= 0 && cfg_.initial_pressure) x_[d] = (*cfg_.initial_pressure)(X, cfg_.t_start);
   }
   t_n_ = t_new_ = cfg_.t_start;
+  stokes_pending_ = cfg_.stokes_initial_guess;
   apply_dirichlet(cfg_.t_start);
   x_n_ = x_;
   x_nm1_ = x_;
@@ -182,6 +205,7 @@ KernelParams FluidField::kernel_params() const {
 
 void FluidField::apply_dirichlet(double t) {
   for (const auto& b : bc_dofs_) x_[b.dof] = (*b.value)(cfg_.mesh.node(b.node), t);
+  for (const auto& b : iface_dofs_) x_[b.dof] = iface_velocity_(b.component, b.column);
 }
 
 void FluidField::prepare_step(double t_new, double dt) {
@@ -234,11 +258,24 @@ void FluidField::evaluate(Eigen::VectorXd& r, core::SparseMatrix* J) {
     r -= (assembler_->divergence_integral(x_) / volume_) * pressure_weights_;
 }
 
-core::SolveReport FluidField::solve_step(const core::InterfaceData&, core::InterfaceData&) {
+core::SolveReport FluidField::solve_step(const core::InterfaceData& input,
+                                         core::InterfaceData& output) {
   auto log = core::logger("fluid");
   core::SolveReport rep;
-  if (cfg_.stokes_initial_guess && steps_done_ == 0) {
-    // One linear Stokes solve from the Dirichlet data: a divergence-free start for Newton.
+  const auto n_iface = static_cast<Eigen::Index>(surface_.num_nodes());
+  for (const Eigen::Matrix3Xd* m : {&input.velocities, &input.positions})
+    if (m->cols() > 0 && m->cols() != n_iface)
+      throw std::invalid_argument("fluid: interface input has " + std::to_string(m->cols()) +
+                                  " columns for " + std::to_string(n_iface) + " interface nodes");
+  if (input.velocities.cols() > 0) {
+    iface_velocity_ = input.velocities;
+    for (const auto& b : iface_dofs_) x_[b.dof] = iface_velocity_(b.component, b.column);
+  }
+  if (input.positions.cols() > 0) surface_.current = input.positions;
+  if (stokes_pending_) {
+    // One linear Stokes solve from the Dirichlet data: a divergence-free start for Newton,
+    // once, in the first step (not again in every coupling iteration of that step).
+    stokes_pending_ = false;
     stokes_mode_ = true;
     Eigen::VectorXd r, dx(dofs_.num_equations());
     evaluate(r, &J_);
@@ -262,6 +299,7 @@ core::SolveReport FluidField::solve_step(const core::InterfaceData&, core::Inter
   if (!rep.converged) rep.failure = "fluid: " + last_newton_.failure;
   log->debug("fluid step t = {}: {} iterations, |r| = {:.3e}", t_new_, rep.iterations,
              last_newton_.residual_norms.empty() ? 0.0 : last_newton_.residual_norms.back());
+  if (!cfg_.interface.empty()) output.forces = interface_forces();
   return rep;
 }
 
@@ -286,19 +324,13 @@ void FluidField::commit_step() {
 void FluidField::reject_step() {
   x_ = x_n_;
   t_new_ = t_n_;
+  // A rejected first step starts again from the Dirichlet data: redo the Stokes guess.
+  if (steps_done_ == 0) stokes_pending_ = cfg_.stokes_initial_guess;
 }
 
-std::array<double, 3> FluidField::reaction_force(const std::vector<int>& nodes) const {
-  std::vector<char> on(cfg_.mesh.num_nodes(), 0);
-  for (int n : nodes) on[n] = 1;
-  std::vector<std::pair<int, int>> cells;
-  for (int b = 0; b < static_cast<int>(cfg_.mesh.blocks.size()); ++b)
-    for (int c = 0; c < cfg_.mesh.blocks[b].num_cells(); ++c) {
-      bool touch = false;
-      for (int n : cfg_.mesh.blocks[b].cell(c)) touch = touch || on[n];
-      if (touch) cells.emplace_back(b, c);
-    }
-  Eigen::VectorXd r_all = Eigen::VectorXd::Zero(dofs_.num_dofs());
+void FluidField::reaction_residual(const std::vector<std::pair<int, int>>& cells,
+                                   Eigen::VectorXd& r_all) const {
+  r_all.setZero(dofs_.num_dofs());
   FluidAssembler::State s;
   s.x = &x_;
   s.hist = has_hist_ ? &hist_ : nullptr;
@@ -308,16 +340,44 @@ std::array<double, 3> FluidField::reaction_force(const std::vector<int>& nodes) 
   for (const auto& tr : cfg_.traction)
     assembler_->add_traction(*cfg_.mesh.find_face_set(tr.boundary), tr.value, t_new_, nullptr,
                              &r_all);
-  // The residual at a Dirichlet node is what the boundary does on the fluid (n.sigma with the
-  // fluid's outward normal); the force of the fluid on the boundary is its negative.
+}
+
+namespace {
+
+// The residual at a Dirichlet node is what the boundary does on the fluid (n.sigma with the
+// fluid's outward normal); the force of the fluid on the boundary is its negative.
+std::array<double, 3> summed_force(const core::DofMap& dofs, const std::vector<int>& nodes, int dim,
+                                   const Eigen::VectorXd& r_all) {
   std::array<double, 3> F{0, 0, 0};
   for (int n : nodes)
-    for (int i = 0; i < cfg_.dim; ++i) F[i] -= r_all[dofs_.dof(0, n, i)];
+    for (int i = 0; i < dim; ++i) F[i] -= r_all[dofs.dof(0, n, i)];
+  return F;
+}
+
+}  // namespace
+
+std::array<double, 3> FluidField::reaction_force(const std::vector<int>& nodes) const {
+  Eigen::VectorXd r_all;
+  reaction_residual(touching_cells(cfg_.mesh, nodes), r_all);
+  return summed_force(dofs_, nodes, cfg_.dim, r_all);
+}
+
+Eigen::Matrix3Xd FluidField::interface_forces() const {
+  Eigen::Matrix3Xd F = Eigen::Matrix3Xd::Zero(3, surface_.num_nodes());
+  if (surface_.num_nodes() == 0) return F;
+  Eigen::VectorXd r_all;
+  reaction_residual(iface_cells_, r_all);
+  for (int k = 0; k < surface_.num_nodes(); ++k)
+    for (int i = 0; i < cfg_.dim; ++i) F(i, k) = -r_all[dofs_.dof(0, surface_.nodes[k], i)];
   return F;
 }
 
 void FluidField::compute_monitors() {
-  for (size_t m = 0; m < cfg_.forces.size(); ++m) forces_[m] = reaction_force(cfg_.forces[m].nodes);
+  Eigen::VectorXd r_all;
+  for (size_t m = 0; m < cfg_.forces.size(); ++m) {
+    reaction_residual(force_cells_[m], r_all);
+    forces_[m] = summed_force(dofs_, cfg_.forces[m].nodes, cfg_.dim, r_all);
+  }
   if (!cfg_.points.empty()) {
     const auto p = nodal_pressure();
     const auto u = nodal_velocity();

@@ -36,6 +36,15 @@
 // Jacobian and every increment recovers the centre values, so Newton's iterates are those of
 // the full system.
 //
+// Coupling (`interface` in the config): the velocity on the interface face sets' nodes is
+// Dirichlet data, taken from solve_step's input.velocities (one column per surface node;
+// zero until given, kept when an input has none; an explicit dirichlet entry on a shared node
+// wins); input.positions are recorded as the surface's current coordinates (this fixed mesh
+// does not move). solve_step returns output.forces: the consistent nodal forces the fluid
+// exerts on the interface nodes, the negative momentum residual at their velocity DOFs (with
+// the time term, body force and tractions of the step), whose sum is the force monitor of the
+// same boundary.
+//
 // Monolithic access: the residual and Jacobian over free equations (evaluate()), and the
 // Jacobian split into velocity and pressure blocks A_uu, A_up, A_pu, A_pp (jacobian_blocks()).
 #include <Eigen/Dense>
@@ -77,6 +86,9 @@ class FluidField : public core::Field {
   void write_output(double t) override;
   void save(core::Checkpoint& cp) const override;
   void load(const core::Checkpoint& cp) override;
+  const core::InterfaceSurface* interface_surface() const override {
+    return cfg_.interface.empty() ? nullptr : &surface_;
+  }
 
   // Typed access (tests, monolithic coupling).
   const FluidConfig& config() const { return cfg_; }
@@ -106,6 +118,8 @@ class FluidField : public core::Field {
   std::array<double, 3> force(const std::string& prefix = "") const;
   // Reaction force on the nodes at the current iterate (computed now).
   std::array<double, 3> reaction_force(const std::vector<int>& nodes) const;
+  // The force on each interface node at the current iterate (3 x surface nodes).
+  Eigen::Matrix3Xd interface_forces() const;
   const core::NewtonResult& last_newton() const { return last_newton_; }
 
  private:
@@ -129,6 +143,15 @@ class FluidField : public core::Field {
   std::vector<int> free_dofs_;  // equation -> global DOF
   std::vector<int> vel_eqs_, p_eqs_;
   std::vector<std::vector<std::pair<int, int>>> force_cells_;  // per force monitor
+  // Coupling: the surface, its Dirichlet DOFs (DOF, surface column, component), the values
+  // (3 x surface nodes) and the cells touching it (for the interface forces).
+  struct InterfaceDof {
+    int dof, column, component;
+  };
+  core::InterfaceSurface surface_;
+  std::vector<InterfaceDof> iface_dofs_;
+  Eigen::Matrix3Xd iface_velocity_;
+  std::vector<std::pair<int, int>> iface_cells_;
   // Enclosed flow: int q_k per equation (zero for velocity equations) and |Omega|; empty if the
   // flow is not enclosed.
   Eigen::VectorXd pressure_weights_;
@@ -139,6 +162,7 @@ class FluidField : public core::Field {
   double t_n_ = 0, t_new_ = 0, dt_ = 0, dt_prev_ = 0;
   int steps_done_ = 0;
   bool stokes_mode_ = false;
+  bool stokes_pending_ = false;  // the Stokes initial guess is still to be done (first step)
   int picard_left_ = 0;
   core::NewtonResult last_newton_;
   std::vector<std::array<double, 3>> forces_;  // per monitor, last committed step
@@ -147,6 +171,10 @@ class FluidField : public core::Field {
 
   void apply_dirichlet(double t);
   void compute_monitors();
+  // Momentum residual over all DOFs of the listed cells at the current iterate, with the
+  // tractions: what the reaction forces are read from.
+  void reaction_residual(const std::vector<std::pair<int, int>>& cells,
+                         Eigen::VectorXd& r_all) const;
   KernelParams kernel_params() const;
 };
 

@@ -71,6 +71,12 @@ void FluidField::save(core::Checkpoint& cp) const {
   cp.scalars["fluid/t_n"] = t_n_;
   cp.scalars["fluid/dt_prev"] = dt_prev_;
   cp.scalars["fluid/steps_done"] = steps_done_;
+  if (surface_.num_nodes() > 0) {
+    cp.vectors["fluid/interface_velocity"] =
+        Eigen::Map<const Eigen::VectorXd>(iface_velocity_.data(), iface_velocity_.size());
+    cp.vectors["fluid/interface_position"] =
+        Eigen::Map<const Eigen::VectorXd>(surface_.current.data(), surface_.current.size());
+  }
   for (size_t m = 0; m < forces_.size(); ++m)
     for (int i = 0; i < 3; ++i)
       cp.scalars["fluid/force" + std::to_string(m) + "_" + std::to_string(i)] = forces_[m][i];
@@ -93,6 +99,17 @@ void FluidField::load(const core::Checkpoint& cp) {
   t_n_ = t_new_ = scalar("fluid/t_n");
   dt_prev_ = scalar("fluid/dt_prev");
   steps_done_ = static_cast<int>(scalar("fluid/steps_done"));
+  stokes_pending_ = cfg_.stokes_initial_guess && steps_done_ == 0;
+  if (surface_.num_nodes() > 0) {
+    const auto& v = cp.vector("fluid/interface_velocity");
+    const auto& p = cp.vector("fluid/interface_position");
+    if (v.size() != iface_velocity_.size() || p.size() != surface_.current.size())
+      throw std::runtime_error("fluid: the checkpoint's interface has " +
+                               std::to_string(v.size() / 3) + " nodes, the field's " +
+                               std::to_string(surface_.num_nodes()));
+    iface_velocity_ = Eigen::Map<const Eigen::Matrix3Xd>(v.data(), 3, surface_.num_nodes());
+    surface_.current = Eigen::Map<const Eigen::Matrix3Xd>(p.data(), 3, surface_.num_nodes());
+  }
   for (size_t m = 0; m < forces_.size(); ++m)
     for (int i = 0; i < 3; ++i)
       forces_[m][i] = scalar("fluid/force" + std::to_string(m) + "_" + std::to_string(i));

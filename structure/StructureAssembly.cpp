@@ -144,17 +144,16 @@ void StructureField::assemble_dead_loads(double t, Eigen::VectorXd& f) const {
       }
     });
   }
-  const bool gravity = cfg_.gravity.squaredNorm() > 0;
-  if (cfg_.body_force.is_zero() && !gravity) return;
+  if (cfg_.body_force.is_zero() && cfg_.gravity.is_zero()) return;
   for (const Block& b : blocks_) {
     const core::CellBlock& cells = mesh_.blocks[b.mesh_block];
     dispatch_volume_cell(b.type, [&]<core::CellType T>() {
       using VK = VolumeLoadKernel<T>;
       constexpr int ND = VK::ND, D = VK::D;
-      const Eigen::Vector3d g = b.density * cfg_.gravity;
+      const double rho = b.density;
       auto load = [&](const double* X, double* out) {
         const double X3[3] = {X[0], X[1], D == 3 ? X[D - 1] : 0.0};
-        const Eigen::Vector3d v = cfg_.body_force(X3, t) + g;
+        const Eigen::Vector3d v = cfg_.body_force(X3, t) + rho * cfg_.gravity(X3, t);
         for (int i = 0; i < D; ++i) out[i] = v[i];
       };
       gd.resize(ND);

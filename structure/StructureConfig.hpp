@@ -97,11 +97,11 @@ struct StructureConfig {
   std::vector<BodyConfig> bodies;
   std::vector<DirichletConfig> dirichlet;
   std::vector<NeumannConfig> neumann;
-  VectorFunction body_force;                          // per unit reference volume
-  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  // acceleration; times each body's density
+  VectorFunction body_force;  // per unit reference volume
+  VectorFunction gravity;     // acceleration g(X, t); times each body's density
   VectorFunction initial_displacement, initial_velocity;
   IntegratorConfig integrator;
-  std::optional<BoundaryRef> interface;  // the coupling surface (a face set)
+  std::vector<BoundaryRef> interface;  // the coupling surface: face sets of one face type
   std::vector<MonitorConfig> monitors;
   OutputConfig output;
   core::LinearSolverParams linear;

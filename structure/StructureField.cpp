@@ -87,7 +87,15 @@ void StructureField::build_mesh_and_dofs() {
     }
   }
   dofs_.number_equations();
-  if (cfg_.interface) interface_nodes_ = boundary_nodes(*cfg_.interface);
+  if (!cfg_.interface.empty()) {
+    std::vector<std::string> sets, tags;
+    for (const auto& r : cfg_.interface) {
+      sets.push_back(cfg_.bodies.at(r.body).name + "/" + r.name);
+      tags.push_back(r.name);
+    }
+    surface_ = core::make_interface_surface(mesh_, sets, tags);
+    interface_nodes_ = surface_.nodes;
+  }
 }
 
 std::vector<int> StructureField::boundary_nodes(const BoundaryRef& b) const {
@@ -163,7 +171,8 @@ void StructureField::build_loads() {
       dead_.push_back(std::move(sl));
     }
   }
-  dead_loads_time_dependent_ = dead_loads_time_dependent_ || cfg_.body_force.depends_on_time();
+  dead_loads_time_dependent_ = dead_loads_time_dependent_ || cfg_.body_force.depends_on_time() ||
+                               cfg_.gravity.depends_on_time();
 }
 
 bool StructureField::symmetric_tangent() const {
@@ -268,6 +277,7 @@ void StructureField::set_state(const Eigen::VectorXd& d, const Eigen::VectorXd& 
   fstate_n_ = fstate_;
   fext_n_ = fext_;
   fcoup_n_ = fcoup_;
+  update_interface_surface();
 }
 
 void StructureField::consistent_acceleration() {
@@ -331,7 +341,8 @@ void StructureField::load_predictor() {
   // Statics only, and only when the factorization held by the linear solver is the one of the
   // last converged step (its final Newton iteration, at the step's end state up to the last
   // increment): coupling and contributions change the system outside this field's view.
-  if (cfg_.dynamic || !contributions_.empty() || cfg_.interface || !factor_current_) return;
+  if (cfg_.dynamic || !contributions_.empty() || !cfg_.interface.empty() || !factor_current_)
+    return;
   const int n = dofs_.num_dofs();
   if (fext_ == fext_n_ && fcoup_ == fcoup_n_) return;
   // R(d_n) under the new loads needs no assembly: f(d_n) is the last converged evaluation.
@@ -387,6 +398,7 @@ bool StructureField::tangent_predictor() {
   if (solved) {
     try {
       newton_->linear_solver().factorize(K_);
+      d_factored_ = dn_;
       newton_->linear_solver().solve(b, x);
     } catch (const core::LinearSolverError& e) {
       core::logger("structure")->warn("tangent predictor skipped: {}", e.what());
@@ -453,6 +465,12 @@ core::SolveReport StructureField::solve() {
     begin_contributions_step();
     newton_result_ = newton_->solve(*adapter_, K_);
   }
+  // The linear solver now holds the factorization of the tangent at the last iteration's
+  // start (or only the first one's, for modified Newton); a Newton that converged at once
+  // factorized nothing.
+  const auto& js = adapter_->tangent_states();
+  if (newton_result_.converged && newton_result_.iterations > 0 && !js.empty())
+    d_factored_ = js[std::min<size_t>(newton_result_.iterations - 1, js.size() - 1)];
   factor_current_ = newton_result_.converged;
   core::SolveReport rep;
   rep.converged = newton_result_.converged;
@@ -468,7 +486,16 @@ core::SolveReport StructureField::solve_step(const core::InterfaceData& input,
   if (input.forces.cols() > 0) set_interface_forces(input.forces);
   core::SolveReport rep = solve();
   interface_state(output);
+  update_interface_surface();
   return rep;
+}
+
+void StructureField::update_interface_surface() {
+  for (int k = 0; k < surface_.num_nodes(); ++k)
+    for (int i = 0; i < dim_; ++i) {
+      const int dof = dofs_.dof(0, surface_.nodes[k], i);
+      surface_.current(i, k) = surface_.reference(i, k) + (dof >= 0 ? d_[dof] : 0.0);
+    }
 }
 
 void StructureField::commit_step() {
@@ -480,6 +507,7 @@ void StructureField::commit_step() {
   fext_n_ = fext_;
   fcoup_n_ = fcoup_;
   contributions_.commit(newton_context());
+  update_interface_surface();
   step_prepared_ = false;
 }
 
@@ -493,6 +521,7 @@ void StructureField::reject_step() {
   fcoup_ = fcoup_n_;
   t_new_ = t_;
   contributions_.reject();
+  update_interface_surface();
   step_prepared_ = false;
 }
 

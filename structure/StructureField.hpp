@@ -101,6 +101,11 @@ class StructureField final : public core::Field {
   void set_state(const Eigen::VectorXd& d, const Eigen::VectorXd& v);
 
   // ---- coupling ----
+  // The `interface` face sets (core/field/InterfaceSurface.hpp), nullptr without; `current` =
+  // reference + displacement after every solve_step(), commit, reject and load.
+  const core::InterfaceSurface* interface_surface() const override {
+    return cfg_.interface.empty() ? nullptr : &surface_;
+  }
   const std::vector<int>& interface_nodes() const { return interface_nodes_; }
   // Consistent nodal forces, one column per interface node (rows x, y, z).
   void set_interface_forces(const Eigen::Matrix3Xd& forces);
@@ -153,7 +158,8 @@ class StructureField final : public core::Field {
   std::vector<Block> blocks_;
   std::vector<SurfaceLoad> follower_, dead_;
   std::vector<DirichletDof> dirichlet_;
-  std::vector<int> interface_nodes_;
+  core::InterfaceSurface surface_;
+  std::vector<int> interface_nodes_;  // = surface_.nodes
   core::ContributionSet contributions_;
   int newton_iteration_ = 0;  // of the evaluation in progress (-1: a predictor)
   bool dead_loads_time_dependent_ = false;
@@ -176,8 +182,13 @@ class StructureField final : public core::Field {
   const Eigen::VectorXd* predictor_dd_ = nullptr;
   Eigen::VectorXd* predictor_y_ = nullptr;
   Eigen::VectorXd pred_dd_, pred_y_, pred_r_, pred_x_, d_start_;
-  // The linear solver holds the factorization of the last converged solve() (load predictor).
+  // The linear solver holds the factorization of the last converged solve() (load predictor),
+  // of the tangent at d_factored_; a checkpoint stores that state so a restart refactorizes
+  // the same matrix and continues bitwise.
   bool factor_current_ = false;
+  Eigen::VectorXd d_factored_;
+  // Refactorize the tangent at the checkpoint's d_factored_ (statics with the load predictor).
+  void restore_factorization(const Eigen::VectorXd& d_factored);
 
   // setup (StructureField.cpp)
   void build_mesh_and_dofs();
@@ -199,6 +210,7 @@ class StructureField final : public core::Field {
   // Re-start the contributions at the beginning of the step (begin_step), with the predictor's
   // change of the displacement d_ - dn_ recovered.
   void begin_contributions_step();
+  void update_interface_surface();
 };
 
 }  // namespace fsci::structure

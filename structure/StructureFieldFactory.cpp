@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <functional>
 
 #include "core/config/SolverConfig.hpp"
 #include "core/expr/Expression.hpp"
@@ -277,10 +278,7 @@ StructureConfig parse_structure_config(const ConfigNode& s, const core::FieldCon
     c.neumann.push_back(parse_neumann(n, c.bodies, c.dim));
   if (s.has("body_force"))
     c.body_force = vector_at(s, "body_force", c.dim, "force per reference volume");
-  if (s.has("gravity")) {
-    const auto g = s.get_numbers("gravity", c.dim);
-    for (int i = 0; i < c.dim; ++i) c.gravity[i] = g[i];
-  }
+  if (s.has("gravity")) c.gravity = vector_at(s, "gravity", c.dim, "acceleration");
   if (auto ini = s.optional_child("initial")) {
     if (ini->has("displacement"))
       c.initial_displacement = vector_at(*ini, "displacement", c.dim, "initial displacement");
@@ -308,10 +306,9 @@ StructureConfig parse_structure_config(const ConfigNode& s, const core::FieldCon
     }
   }
   if (s.has("interface")) {
-    const YAML::Node v = s.yaml()["interface"];
-    if (v.IsScalar()) {
-      // `interface: right` is short for {boundary: right}.
-      const std::string name = v.Scalar();
+    // A face set name (`interface: right`), {body, boundary}, or a list of either.
+    using Fail = std::function<void(const std::string&)>;
+    auto by_name = [&](const std::string& name, const Fail& fail) {
       std::vector<BoundaryRef> found;
       for (size_t b = 0; b < c.bodies.size(); ++b)
         if (c.bodies[b].mesh.find_face_set(name))
@@ -320,16 +317,44 @@ StructureConfig parse_structure_config(const ConfigNode& s, const core::FieldCon
         std::string avail;
         for (const auto& b : c.bodies)
           avail += (avail.empty() ? "" : "; ") + b.name + ": " + b.mesh.face_set_names();
-        s.error("interface", found.empty()
-                                 ? "no face set named '" + name + "' (available: " + avail + ")"
-                                 : "'" + name +
-                                       "' exists in several bodies; write "
-                                       "interface: {body: <name>, boundary: " +
-                                       name + "}");
+        fail(found.empty() ? "no face set named '" + name + "' (available: " + avail + ")"
+                           : "'" + name +
+                                 "' exists in several bodies; write "
+                                 "{body: <name>, boundary: " +
+                                 name + "}");
       }
-      c.interface = found[0];
+      return found[0];
+    };
+    auto add = [&](const BoundaryRef& r, const Fail& fail) {
+      const core::CellType type = c.bodies[r.body].mesh.find_face_set(r.name)->type;
+      if (!c.interface.empty()) {
+        const auto& first = c.interface.front();
+        const core::CellType t0 = c.bodies[first.body].mesh.find_face_set(first.name)->type;
+        if (type != t0)
+          fail("the interface face sets must have one face type; '" + r.name + "' has " +
+               std::string(core::cell_name(type)) + ", '" + first.name + "' " +
+               std::string(core::cell_name(t0)));
+      }
+      for (const auto& o : c.interface)
+        if (o.body == r.body && o.name == r.name) fail("face set '" + r.name + "' listed twice");
+      c.interface.push_back(r);
+    };
+    const YAML::Node v = s.yaml()["interface"];
+    if (v.IsScalar()) {
+      const Fail fail = [&](const std::string& m) { s.error("interface", m); };
+      add(by_name(v.Scalar(), fail), fail);
+    } else if (v.IsMap()) {
+      const ConfigNode in = s.child("interface");
+      add(boundary_at(in, "boundary", c.bodies, false), [&](const std::string& m) { in.error(m); });
     } else {
-      c.interface = boundary_at(s.child("interface"), "boundary", c.bodies, false);
+      const auto items = s.sequence("interface");
+      if (items.empty()) s.error("interface", "list at least one face set");
+      for (const auto& el : items) {
+        const Fail fail = [&](const std::string& m) { el.error(m); };
+        add(el.is_scalar() ? by_name(el.as_string(), fail)
+                           : boundary_at(el, "boundary", c.bodies, false),
+            fail);
+      }
     }
   }
   for (const auto& n : s.sequence("monitor")) {

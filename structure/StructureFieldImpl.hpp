@@ -35,7 +35,14 @@ struct StructureField::SurfaceLoad {
 class StructureField::NewtonAdapter final : public core::NewtonSystem {
  public:
   explicit NewtonAdapter(StructureField& f) : f_(f) {}
-  void evaluate(Eigen::VectorXd& r, core::SparseMatrix* J) override { f_.evaluate(r, J); }
+  void evaluate(Eigen::VectorXd& r, core::SparseMatrix* J) override {
+    if (J) tangent_states_.push_back(f_.d_);
+    f_.evaluate(r, J);
+  }
+  void begin_solve() override { tangent_states_.clear(); }
+  // The displacement at every evaluation with a tangent in the last solve (the factorization
+  // the load predictor reuses is one of them; a checkpoint stores it).
+  const std::vector<Eigen::VectorXd>& tangent_states() const { return tangent_states_; }
   void apply_increment(const Eigen::VectorXd& dx, double scale) override {
     f_.apply_increment(dx, scale);
   }
@@ -50,6 +57,7 @@ class StructureField::NewtonAdapter final : public core::NewtonSystem {
 
  private:
   StructureField& f_;
+  std::vector<Eigen::VectorXd> tangent_states_;
 };
 
 // Reference coordinates of a cell's nodes, dim per node.

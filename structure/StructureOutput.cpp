@@ -5,6 +5,7 @@
 
 #include "core/io/Checkpoint.hpp"
 #include "core/io/XdmfWriter.hpp"
+#include "core/log/Log.hpp"
 #include "structure/StructureFieldImpl.hpp"
 
 namespace fsci::structure {
@@ -172,7 +173,28 @@ void StructureField::save(core::Checkpoint& cp) const {
   cp.vectors["structure/external_force"] = fext_n_;
   cp.vectors["structure/interface_force"] = fcoup_n_;
   cp.scalars["structure/time"] = t_;
+  if (factor_current_ && d_factored_.size() == dn_.size())
+    cp.vectors["structure/factored_displacement"] = d_factored_;
+  cp.strings["structure/linear_solver"] = newton_->linear_solver().name();
   contributions_.save(cp, "structure/");
+}
+
+void StructureField::restore_factorization(const Eigen::VectorXd& d_factored) {
+  const Eigen::VectorXd fstate = fstate_, R = R_;
+  d_ = d_factored;
+  Eigen::VectorXd r;
+  evaluate(r, &K_);
+  try {
+    newton_->linear_solver().factorize(K_);
+    d_factored_ = d_factored;
+    factor_current_ = inverted_message_.empty();
+  } catch (const core::LinearSolverError&) {
+    factor_current_ = false;  // the run goes on without the predictor's first use
+  }
+  inverted_message_.clear();
+  d_ = dn_;
+  fstate_ = fstate;
+  R_ = R;
 }
 
 void StructureField::load(const core::Checkpoint& cp) {
@@ -201,6 +223,22 @@ void StructureField::load(const core::Checkpoint& cp) {
   factor_current_ = false;  // the solver's factorization belongs to the state before the load
   step_prepared_ = false;
   contributions_.load(cp, "structure/");
+  update_interface_surface();
+  // The run switched from CHOLMOD to UMFPACK (an indefinite tangent): so does the restart.
+  auto ls = cp.strings.find("structure/linear_solver");
+  if (ls != cp.strings.end() && ls->second == "umfpack" && !cfg_.linear_solver_given &&
+      std::string(newton_->linear_solver().name()) == "cholmod") {
+    core::LinearSolverParams lp = cfg_.linear;
+    lp.kind = core::LinearSolverKind::umfpack;
+    newton_ = std::make_unique<core::NewtonSolver>(cfg_.newton, core::make_linear_solver(lp),
+                                                   "structure.newton");
+    K_.set_symmetric(false);
+  }
+  // The load predictor of the next step reuses the factorization the run ended with.
+  auto fd = cp.vectors.find("structure/factored_displacement");
+  if (fd != cp.vectors.end() && fd->second.size() == dofs_.num_dofs() && !cfg_.dynamic &&
+      contributions_.empty() && cfg_.interface.empty())
+    restore_factorization(fd->second);
 }
 
 }  // namespace fsci::structure

@@ -1,5 +1,5 @@
 #pragma once
-// The field contract (DESIGN.md): a field advances in time, solves a step given its interface
+// The field contract: a field advances in time, solves a step given its interface
 // input and returns its interface output, saves and restores its state, writes its output and
 // monitored quantities. Only the monolithic mode asks a field for residuals and Jacobian
 // blocks (through the field's own typed API, not this interface).
@@ -24,27 +24,12 @@
 
 #include <Eigen/Dense>
 
-#include "core/fem/CellType.hpp"
+#include "core/field/InterfaceSurface.hpp"
 #include "core/io/Checkpoint.hpp"
 
 namespace fsci::core {
 
 class NewtonContribution;
-
-// A field's coupling surface: faces of one type, nodes in the field's numbering.
-struct InterfaceSurface {
-  std::vector<std::string> tags;  // the boundary tags (face sets) it is made of
-  CellType face_type = CellType::line2;
-  std::vector<int> nodes;      // the field's node ids, sorted and unique
-  std::vector<int> faces;      // connectivity: indices into `nodes`, cell_num_nodes(face_type) each
-  Eigen::Matrix3Xd reference;  // node coordinates in the reference configuration (z = 0 in 2D)
-  Eigen::Matrix3Xd current;    // current node coordinates (a fixed fluid mesh: = reference)
-  int num_nodes() const { return static_cast<int>(nodes.size()); }
-  int num_faces() const {
-    const int n = cell_num_nodes(face_type);
-    return n ? static_cast<int>(faces.size()) / n : 0;
-  }
-};
 
 // What crosses an interface, per interface node (3 rows: x, y, z; unused rows zero in 2D).
 struct InterfaceData {

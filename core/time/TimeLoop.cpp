@@ -25,8 +25,13 @@ std::string format_seconds(double s) {
 }
 }  // namespace
 
+double next_dt(const TimeLoopParams& p, double h) {
+  if (!(h > 0) || h >= p.dt * (1 - 1e-12)) return p.dt;
+  return std::min(p.dt, h / p.cutback_factor);
+}
+
 TimeLoopResult run_time_loop(const TimeLoopParams& p, TimeStepper& stepper, int steps_done,
-                             double t_start, const std::string& log_name) {
+                             double t_start, const std::string& log_name, double dt_start) {
   auto log = logger(log_name);
   TimeLoopResult res;
   res.last_step = steps_done;
@@ -35,7 +40,7 @@ TimeLoopResult run_time_loop(const TimeLoopParams& p, TimeStepper& stepper, int 
   const double span = p.end - t_start;
   // Tolerance so that accumulated round-off does not produce an extra sliver step.
   const double eps = 1e-10 * std::max(std::abs(p.dt), 1e-300);
-  double t = t_start, dt = p.dt;
+  double t = t_start, dt = dt_start > 0 ? std::min(dt_start, p.dt) : p.dt;
   int step = steps_done, consecutive_cuts = 0;
   while (t < p.end - eps) {
     // A failed step was restored before coming back here, so stopping keeps the last good state.
@@ -71,7 +76,7 @@ TimeLoopResult run_time_loop(const TimeLoopParams& p, TimeStepper& stepper, int 
     res.last_step = step;
     res.last_time = t;
     consecutive_cuts = 0;
-    if (dt < p.dt) dt = std::min(p.dt, dt / p.cutback_factor);  // grow back
+    dt = next_dt(p, dt);  // grow back after a cut-back
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     const double done = (t - t_start) / span;

@@ -47,9 +47,15 @@ struct TimeLoopResult {
   int stop_signal = 0;  // nonzero: stopped on request (TimeStepper::stop_requested) at last_step
 };
 
-// Runs from (first_step - 1, t_start) to params.end. For a restart pass the checkpoint's step
-// and time (and its dt as params.dt if the run had cut back).
+// The dt the loop tries after accepting a step of length h: params.dt, or, after a reduced
+// step (a cut-back), h grown back by 1 / cutback_factor, never above params.dt.
+double next_dt(const TimeLoopParams& params, double h);
+
+// Runs from (steps_done, t_start) to params.end; the first step tries dt_start (0: params.dt).
+// A restart passes the checkpoint's step and time and dt_start = next_dt(params, its dt), so a
+// run that was cut back continues with the step the uninterrupted run would have taken.
 TimeLoopResult run_time_loop(const TimeLoopParams& params, TimeStepper& stepper, int steps_done = 0,
-                             double t_start = 0.0, const std::string& log_name = "core.time");
+                             double t_start = 0.0, const std::string& log_name = "core.time",
+                             double dt_start = 0.0);
 
 }  // namespace fsci::core

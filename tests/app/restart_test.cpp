@@ -105,6 +105,46 @@ TEST(Restart, KilledRunRestartsToTheSameFinalState) {
   }
 }
 
+// Cook's membrane under a load that reaches its full value at t = 0.15 ((t/0.15)^2), nominal
+// dt = 0.4, at most 5 Newton iterations: the first step is cut back twice (0.4 and 0.2 fail,
+// 0.1 passes), dt then grows back to 0.2 and 0.4. A run stopped after that first step and
+// restarted must take the same steps (0.2 next, not the nominal 0.4) and reproduce the
+// uninterrupted monitor exactly (statics: the load predictor's factorization is part of the
+// checkpoint).
+TEST(Restart, AfterACutBackContinuesLikeTheUninterruptedRun) {
+  const fs::path dir = scratch_dir("restart_cutback");
+  std::string scene = fsci::test::read_text(FSCI_SOURCE_DIR "/configs/cooks-membrane.yaml");
+  const std::string time_line = "time: {end: 1.0, steps: 10}";
+  const auto at = scene.find(time_line);
+  ASSERT_NE(at, std::string::npos);
+  scene.replace(at, time_line.size(), "time: {end: 1.0, dt: 0.4, max_cutbacks: 3}");
+  fsci::test::write_text(dir / "cut.yaml", scene);
+  const std::string set =
+      " --set 'fields.structure.neumann[0].value=[0, \"0.0625*(t < 0.15 ? (t/0.15)^2 : 1)\"]'"
+      " --set fields.structure.bodies[0].mesh.cells=4"
+      " --set solver.structure.newton.max_iterations=5 --set output.fields=false";
+  auto ref = run_app("run cut.yaml -q -o ref" + set, dir);
+  ASSERT_EQ(ref.exit_code, 0) << ref.err;
+  auto part = run_app("run cut.yaml -q -o part --set time.end=0.1" + set, dir);
+  ASSERT_EQ(part.exit_code, 0) << part.err;
+  auto rst = run_app("run cut.yaml -o part --restart" + set, dir);
+  ASSERT_EQ(rst.exit_code, 0) << rst.err;
+  EXPECT_NE((rst.out + rst.err).find("with dt = 0.2"), std::string::npos) << rst.out << rst.err;
+
+  const auto ma = fsci::core::read_csv((dir / "ref" / "monitor.csv").string());
+  const auto mb = fsci::core::read_csv((dir / "part" / "monitor.csv").string());
+  const auto times = ma.values("time");
+  ASSERT_EQ(times.size(), 4u);  // 0.1, 0.3, 0.7, 1.0
+  EXPECT_NEAR(times[0], 0.1, 1e-12);
+  EXPECT_NEAR(times[1], 0.3, 1e-12);
+  ASSERT_EQ(mb.rows.size(), ma.rows.size());
+  for (const char* col : {"step", "time", "iterations", "uy_tip", "ux_tip", "reaction_y"}) {
+    const auto ca = ma.values(col), cb = mb.values(col);
+    ASSERT_EQ(ca.size(), cb.size()) << col;
+    for (size_t i = 0; i < ca.size(); ++i) EXPECT_EQ(ca[i], cb[i]) << col << " row " << i;
+  }
+}
+
 TEST(Restart, WithoutCheckpointIsBadInput) {
   const fs::path dir = scratch_dir("restart_none");
   auto r = run_app("run '" + kScene + "' -q -o nothing --restart", dir);

@@ -76,7 +76,12 @@ TEST(FluidConfig, OtherMistakes) {
                        "  viscosity: 0.01\n  element: {technology: taylor-hood}\n"),
               HasSubstr("taylor-hood needs quadratic velocity cells"));
   EXPECT_THAT(error_of(kMesh + "  viscosity: 0.01\n  forces:\n    - {boundary: ymax}\n"),
-              HasSubstr("has velocity components that no dirichlet entry prescribes"));
+              HasSubstr("has velocity components that neither a dirichlet entry nor the "
+                        "interface prescribes"));
+  EXPECT_THAT(error_of(kMesh + "  viscosity: 0.01\n  interface: ymaxx\n"),
+              HasSubstr("interface 'ymaxx' is not a face set of the fluid mesh"));
+  EXPECT_THAT(error_of(kMesh + "  viscosity: 0.01\n  interface: [ymax, ymax]\n"),
+              HasSubstr("face set 'ymax' listed twice"));
   EXPECT_THAT(error_of(kMesh + "  viscosity: 0.01\n"
                                "  points:\n    - {name: p1, position: [3, 0.5]}\n"),
               HasSubstr("the point lies outside the fluid mesh"));

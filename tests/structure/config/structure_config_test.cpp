@@ -90,11 +90,11 @@ TEST(StructureConfig, ParsesTheSection) {
   EXPECT_DOUBLE_EQ(c.neumann[0].pressure(X, 0.25), 0.5);
   EXPECT_DOUBLE_EQ(c.neumann[1].traction(X, 0.0)[1], -1.5);
   EXPECT_DOUBLE_EQ(c.body_force(X, 0.0)[1], -9.81 * 2.0);
-  EXPECT_DOUBLE_EQ(c.gravity[1], -1.0);
+  EXPECT_DOUBLE_EQ(c.gravity(X, 0.0)[1], -1.0);
   EXPECT_DOUBLE_EQ(c.initial_velocity(X, 0.0)[1], 1.0);
   EXPECT_NEAR(c.integrator.rho_inf, 0.8, 1e-15);
-  ASSERT_TRUE(c.interface.has_value());
-  EXPECT_EQ(c.interface->name, "ymax");
+  ASSERT_EQ(c.interface.size(), 1u);
+  EXPECT_EQ(c.interface[0].name, "ymax");
   ASSERT_EQ(c.monitors.size(), 3u);
   EXPECT_EQ(c.monitors[0].quantity, MonitorQuantity::displacement);
   EXPECT_EQ(c.monitors[1].quantity, MonitorQuantity::reaction);
@@ -208,6 +208,19 @@ TEST(StructureConfig, DynamicNeedsDensity) {
 TEST(StructureConfig, ComponentNotInDimension) {
   expect_error(replace(kScene, "components: [x], value", "components: [z], value"),
                "component 'z' must be one of: x, y", 12);
+}
+
+TEST(StructureConfig, InterfaceListOfFaceSets) {
+  const StructureConfig c = parse(replace(kScene, "interface: ymax", "interface: [ymax, xmax]"));
+  ASSERT_EQ(c.interface.size(), 2u);
+  EXPECT_EQ(c.interface[1].name, "xmax");
+  const StructureConfig d =
+      parse(replace(kScene, "interface: ymax", "interface: [{body: plate, boundary: ymin}]"));
+  ASSERT_EQ(d.interface.size(), 1u);
+  EXPECT_EQ(d.interface[0].name, "ymin");
+  expect_error(replace(kScene, "interface: ymax", "interface: [ymax, ymax]"), "listed twice", 20);
+  expect_error(replace(kScene, "interface: ymax", "interface: [ymax, top]"),
+               "no face set named 'top'", 20);
 }
 
 TEST(StructureConfig, UnknownKeyIsReported) {

@@ -10,6 +10,8 @@
 // (A contribution with an active set and condensed multipliers: contribution_test.cpp.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "../support/TestSupport.hpp"
 #include "core/fem/Quadrature.hpp"
 #include "structure/elements/LoadKernels.hpp"
@@ -62,7 +64,7 @@ TEST(StructureCoupling, InterfaceForcesActLikeTheirTraction) {
     c.bodies.push_back(test::make_body(core::make_rectangle(0, 0, 4, 1, 8, 2, CellType::quad9),
                                        MaterialModel::stvk, 50.0, 0.3));
     c.dirichlet.push_back(test::clamp("xmin", {0, 1}));
-    c.interface = BoundaryRef{0, "xmax", true};
+    c.interface = {BoundaryRef{0, "xmax", true}};
     if (with_traction) {
       NeumannConfig n;
       n.boundary = {0, "xmax", true};
@@ -105,6 +107,51 @@ TEST(StructureCoupling, InterfaceForcesActLikeTheirTraction) {
                   b.mesh().node(nodes[k])[i] + b.displacement()[b.dof(nodes[k], i)], 1e-15);
   EXPECT_EQ(out.velocities.cwiseAbs().maxCoeff(), 0.0);  // statics
   EXPECT_GT(out.positions.row(1).cwiseAbs().maxCoeff(), 0.0);
+}
+
+// The interface surface of two face sets: nodes sorted and unique, the faces' connectivity
+// by index into them (the same nodes as the face sets), reference coordinates, and current =
+// reference + displacement after a solve.
+TEST(StructureCoupling, InterfaceSurfaceOfTwoFaceSets) {
+  StructureConfig c = test::base_config(2);
+  c.bodies.push_back(test::make_body(core::make_rectangle(0, 0, 4, 1, 8, 2, CellType::quad9),
+                                     MaterialModel::stvk, 50.0, 0.3, 0.0, Technology::standard,
+                                     "flag"));
+  c.dirichlet.push_back(test::clamp("xmin", {0, 1}));
+  c.interface = {BoundaryRef{0, "xmax", true}, BoundaryRef{0, "ymax", true}};
+  NeumannConfig n;
+  n.boundary = {0, "ymax", true};
+  n.traction = VectorFunction::constant(Eigen::Vector3d(0, -0.2, 0));
+  c.neumann.push_back(n);
+  StructureField f(std::move(c));
+  const core::InterfaceSurface* s = f.interface_surface();
+  ASSERT_NE(s, nullptr);
+  EXPECT_EQ(s->tags, (std::vector<std::string>{"xmax", "ymax"}));
+  EXPECT_EQ(s->face_type, CellType::line3);
+  EXPECT_EQ(s->num_faces(), 2 + 8);
+  EXPECT_EQ(s->num_nodes(), 5 + 17 - 1);  // the corner (4, 1) is shared
+  EXPECT_TRUE(std::is_sorted(s->nodes.begin(), s->nodes.end()));
+  EXPECT_EQ(std::adjacent_find(s->nodes.begin(), s->nodes.end()), s->nodes.end());
+  EXPECT_EQ(f.interface_nodes(), s->nodes);
+  int face = 0;
+  for (const char* name : {"flag/xmax", "flag/ymax"}) {
+    const core::CellBlock& fs = *f.mesh().find_face_set(name);
+    for (int e = 0; e < fs.num_cells(); ++e, ++face)
+      for (int a = 0; a < 3; ++a) EXPECT_EQ(s->nodes[s->faces[face * 3 + a]], fs.cell(e)[a]);
+  }
+  for (int k = 0; k < s->num_nodes(); ++k)
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(s->reference(i, k), f.mesh().node(s->nodes[k])[i]);
+  EXPECT_EQ(s->current, s->reference);
+  f.prepare_step(1.0, 1.0);
+  core::InterfaceData in, out;
+  ASSERT_TRUE(f.solve_step(in, out).converged);
+  EXPECT_EQ(s->current, out.positions);
+  EXPECT_LT(s->current.row(1).minCoeff(), 0.9) << "the loaded flag bent down";
+  // Without an interface there is no surface.
+  StructureConfig d = test::base_config(2);
+  d.bodies.push_back(test::make_body(core::make_rectangle(0, 0, 1, 1, 1, 1, CellType::quad4),
+                                     MaterialModel::linear, 1.0, 0.3));
+  EXPECT_EQ(StructureField(std::move(d)).interface_surface(), nullptr);
 }
 
 // Springs between the right edge of body "a" and the left edge of body "b" (x components),

@@ -92,12 +92,16 @@ TEST(TurekHronCsm, Csm1OneStepWithShippedDefaults) {
   EXPECT_LE(r.newton[0].iterations, 10);
 }
 
-// Gravity ramped over ten load steps (as a body force rho g t per reference volume): the
-// same end state through ten smaller solves (each starting from the load predictor).
+// Gravity ramped over ten load steps (an expression of t): the same end state through ten
+// smaller solves (each starting from the load predictor). As a body force rho g t per
+// reference volume instead: the same steps.
 TEST(TurekHronCsm, Csm1RampedLoadStepsWithShippedDefaults) {
   const CsmRun one = run({});
-  const CsmRun r = run({"time.steps=10", "fields.structure.gravity=[0, 0]",
+  const CsmRun r = run({"time.steps=10", "fields.structure.gravity=[0, \"-2*t\"]"});
+  const CsmRun b = run({"time.steps=10", "fields.structure.gravity=[0, 0]",
                         "fields.structure.body_force=[0, \"-2000*t\"]"});
+  ASSERT_TRUE(b.converged) << b.failure;
+  EXPECT_NEAR(b.row.at("uy_A"), r.row.at("uy_A"), 1e-12);
   ASSERT_TRUE(r.converged) << r.failure;
   print("CSM1, ten load steps", r);
   for (const auto& n : r.newton) EXPECT_LE(n.iterations, 6);
