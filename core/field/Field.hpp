@@ -16,6 +16,10 @@
 // belongs to node surface.nodes[k]. The structure takes forces and returns positions and
 // velocities; a fluid takes positions and velocities (Dirichlet data on its interface) and
 // returns the consistent nodal forces it exerts on its interface nodes.
+//
+// A field whose DOF set changes between steps (XFEM enrichment, contact multipliers) changes it
+// in prepare_step() and follows the lifecycle of core/field/DofSetChange.hpp (rebuild, transfer
+// history, re-pattern; a new output grid; the DOF set in its checkpoint).
 #include <map>
 #include <memory>
 #include <stdexcept>

@@ -4,9 +4,12 @@
 //   /mesh/geometry        num_nodes x 3 float64 (z = 0 in 2D: XDMF geometry is always XYZ)
 //   /mesh/topology        num_cells x nodes_per_cell int32 when every volume block has the same
 //                         cell type; else the flat XDMF "Mixed" list (type id, nodes, type id, ...)
-//   /step_000012          group, attribute time; one dataset per field with attributes
-//                         center ("Node" | "Cell"), components (as stored) and position (order
-//                         of the XML attributes), all needed to rebuild the XML on resume
+//   /mesh                 group attributes num_nodes, num_cells, topology_xml, geometry_xml
+//   /mesh_000001, ...     the same for each later topology (set_mesh())
+//   /step_000012          group, attributes time and mesh (index of its grid, 0: /mesh); one
+//                         dataset per field with attributes center ("Node" | "Cell"),
+//                         components (as stored) and position (order of the XML attributes),
+//                         all needed to rebuild the XML on resume
 // Cells are numbered block after block, which is also the order of cell data.
 //
 // Node orderings. fsci numbers nodes like Gmsh (core/fem/CellType.hpp). ParaView's XDMF3 reader
@@ -104,6 +107,13 @@ std::string step_group(int k) {
   return buf;
 }
 
+std::string mesh_group(int k) {
+  if (k == 0) return "/mesh";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "/mesh_%06d", k);
+  return buf;
+}
+
 std::string fmt(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -196,108 +206,10 @@ std::string data_item(const std::string& h5_name, const std::string& path, int64
          xml_escape(h5_name) + ":" + path + "</DataItem>";
 }
 
-}  // namespace
-
-XdmfWriter::XdmfWriter(const std::string& directory, const std::string& name, const Mesh& mesh,
-                       std::optional<double> resume_until_time)
-    : dir_(directory.empty() ? std::string(".") : directory), name_(name) {
-  if (name_.empty() || name_.find('/') != std::string::npos)
-    throw std::invalid_argument("XdmfWriter: invalid output name '" + name_ + "'");
-  std::error_code ec;
-  std::filesystem::create_directories(dir_, ec);
-  if (ec)
-    throw std::runtime_error("cannot create output directory '" + dir_ + "': " + ec.message());
-
-  num_nodes_ = mesh.num_nodes();
-  num_cells_ = mesh.num_cells();
-  const std::string h5 = h5_path();
-
-  if (resume_until_time && std::filesystem::exists(h5)) {
-    try {
-      h5_ = std::make_unique<Hdf5File>(h5, Hdf5File::Mode::read_write);
-    } catch (const std::runtime_error& e) {
-      // A crash during a write can leave the file unreadable; keep it for inspection and let
-      // the resumed run start a new series rather than refuse to run.
-      const std::string aside = h5 + ".damaged";
-      std::filesystem::rename(h5, aside, ec);
-      logger("io.xdmf")->warn(
-          "cannot reopen '{}' to resume ({}); moved it to '{}' and starting "
-          "a new output series",
-          h5, e.what(), aside);
-    }
-  }
-  if (h5_) {
-    if (h5_->exists("/mesh/geometry")) {
-      int64_t rows = 0, cols = 0;
-      h5_->read_doubles("/mesh/geometry", &rows, &cols);
-      if (rows != num_nodes_)
-        throw std::runtime_error("cannot resume output '" + h5 + "': it holds a mesh of " +
-                                 std::to_string(rows) + " nodes, this run's mesh has " +
-                                 std::to_string(num_nodes_));
-    }
-    const double t_end = *resume_until_time;
-    const double allowance = 1e-12 * std::max(1.0, std::abs(t_end));
-    bool dropping = false;
-    for (int k = 0;; ++k) {
-      const std::string g = step_group(k);
-      if (!h5_->exists(g)) break;
-      double t = 0;
-      bool readable = true;
-      try {
-        t = h5_->read_attribute_double(g, "time");
-      } catch (const std::runtime_error&) {
-        readable = false;  // a step cut short by a crash
-      }
-      dropping = dropping || !readable || t > t_end + allowance ||
-                 (!times_.empty() && !(t > times_.back()));
-      if (dropping) {
-        h5_->remove(g);
-        continue;
-      }
-      // Rebuild the field lists of a kept step from the datasets' attributes.
-      std::vector<std::tuple<int64_t, std::string, int, bool>> fields;
-      for (const std::string& f : h5_->list(g)) {
-        const std::string p = g + "/" + f;
-        const bool cell = h5_->read_attribute_string(p, "center") == "Cell";
-        fields.emplace_back(h5_->read_attribute_int(p, "position"), f,
-                            static_cast<int>(h5_->read_attribute_int(p, "components")), cell);
-      }
-      std::sort(fields.begin(), fields.end());
-      times_.push_back(t);
-      point_fields_.emplace_back();
-      cell_fields_.emplace_back();
-      for (const auto& [pos, fname, comps, cell] : fields)
-        (cell ? cell_fields_ : point_fields_).back().emplace_back(fname, comps);
-    }
-    // Steps beyond a gap are unreachable by the numbering: drop them as well.
-    for (const std::string& m : h5_->list("/"))
-      if (m.rfind("step_", 0) == 0 && std::atoi(m.c_str() + 5) >= num_steps()) h5_->remove("/" + m);
-  } else {
-    h5_ = std::make_unique<Hdf5File>(h5, Hdf5File::Mode::write_truncate);
-  }
-  write_mesh(mesh);
-  h5_->flush();
-  write_xml();
-}
-
-XdmfWriter::~XdmfWriter() = default;
-
-std::string XdmfWriter::xdmf_path() const {
-  return dir_ + "/" + name_ + ".xdmf";
-}
-std::string XdmfWriter::h5_path() const {
-  return dir_ + "/" + name_ + ".h5";
-}
-
-void XdmfWriter::write_mesh(const Mesh& mesh) {
-  if (mesh.blocks.empty() || num_cells_ == 0)
-    throw std::invalid_argument("XdmfWriter: the mesh has no volume cells");
-  const std::string h5_name = name_ + ".h5";
-  h5_->write("/mesh/geometry", mesh.coords.data(), num_nodes_, 3);
-  geometry_xml_ = "<Geometry GeometryType=\"XYZ\">" +
-                  data_item(h5_name, "/mesh/geometry", num_nodes_, 3, false) + "</Geometry>";
-
-  bool uniform = true;
+// The cells as stored (in VTK node order): num_cells rows of nodes when every block has one
+// cell type (`uniform`), else XDMF's Mixed list (type id, nodes, type id, ...).
+std::vector<int> topology_array(const Mesh& mesh, bool& uniform) {
+  uniform = true;
   for (const auto& b : mesh.blocks) {
     uniform = uniform && b.type == mesh.blocks[0].type;
     if (cell_dim(b.type) < 2)
@@ -319,22 +231,192 @@ void XdmfWriter::write_mesh(const Mesh& mesh) {
       for (int i = 0; i < npc; ++i) topo.push_back(nodes[to_vtk(b.type, i)]);
     }
   }
-  const std::string n_cells = std::to_string(num_cells_);
+  return topo;
+}
+
+}  // namespace
+
+XdmfWriter::XdmfWriter(const std::string& directory, const std::string& name, const Mesh& mesh,
+                       std::optional<double> resume_until_time)
+    : dir_(directory.empty() ? std::string(".") : directory), name_(name) {
+  if (name_.empty() || name_.find('/') != std::string::npos)
+    throw std::invalid_argument("XdmfWriter: invalid output name '" + name_ + "'");
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec)
+    throw std::runtime_error("cannot create output directory '" + dir_ + "': " + ec.message());
+
+  const std::string h5 = h5_path();
+
+  if (resume_until_time && std::filesystem::exists(h5)) {
+    try {
+      h5_ = std::make_unique<Hdf5File>(h5, Hdf5File::Mode::read_write);
+    } catch (const std::runtime_error& e) {
+      // A crash during a write can leave the file unreadable; keep it for inspection and let
+      // the resumed run start a new series rather than refuse to run.
+      const std::string aside = h5 + ".damaged";
+      std::filesystem::rename(h5, aside, ec);
+      logger("io.xdmf")->warn(
+          "cannot reopen '{}' to resume ({}); moved it to '{}' and starting "
+          "a new output series",
+          h5, e.what(), aside);
+    }
+  }
+  if (h5_) {
+    // The stored grids (a file written before grids carried their description holds one).
+    for (int k = 0; h5_->exists(mesh_group(k) + "/topology"); ++k) {
+      const std::string mg = mesh_group(k);
+      MeshInfo mi;
+      try {
+        mi.num_nodes = static_cast<int>(h5_->read_attribute_int(mg, "num_nodes"));
+        mi.num_cells = static_cast<int>(h5_->read_attribute_int(mg, "num_cells"));
+        mi.topology_xml = h5_->read_attribute_string(mg, "topology_xml");
+        mi.geometry_xml = h5_->read_attribute_string(mg, "geometry_xml");
+      } catch (const std::runtime_error&) {
+        break;  // without its description (or cut short by a crash): rewritten below
+      }
+      meshes_.push_back(std::move(mi));
+    }
+    if (meshes_.empty() && h5_->exists("/mesh/geometry")) {
+      int64_t rows = 0, cols = 0;
+      h5_->read_doubles("/mesh/geometry", &rows, &cols);
+      if (rows != mesh.num_nodes())
+        throw std::runtime_error("cannot resume output '" + h5 + "': it holds a mesh of " +
+                                 std::to_string(rows) + " nodes, this run's mesh has " +
+                                 std::to_string(mesh.num_nodes()));
+    }
+    const double t_end = *resume_until_time;
+    const double allowance = 1e-12 * std::max(1.0, std::abs(t_end));
+    bool dropping = false;
+    std::vector<std::string> drop;  // removed only once the resume is known to be possible
+    for (int k = 0;; ++k) {
+      const std::string g = step_group(k);
+      if (!h5_->exists(g)) break;
+      double t = 0;
+      bool readable = true;
+      try {
+        t = h5_->read_attribute_double(g, "time");
+      } catch (const std::runtime_error&) {
+        readable = false;  // a step cut short by a crash
+      }
+      int grid = 0;
+      try {
+        grid = static_cast<int>(h5_->read_attribute_int(g, "mesh"));
+      } catch (const std::runtime_error&) {
+        grid = meshes_.empty() ? 0 : -1;  // written before steps named their grid: the first
+      }
+      dropping = dropping || !readable || t > t_end + allowance ||
+                 (!times_.empty() && !(t > times_.back())) || grid < 0 ||
+                 grid >= std::max(1, num_meshes()) ||
+                 (!step_mesh_.empty() && grid < step_mesh_.back());
+      if (dropping) {
+        drop.push_back(g);
+        continue;
+      }
+      // Rebuild the field lists of a kept step from the datasets' attributes.
+      std::vector<std::tuple<int64_t, std::string, int, bool>> fields;
+      for (const std::string& f : h5_->list(g)) {
+        const std::string p = g + "/" + f;
+        const bool cell = h5_->read_attribute_string(p, "center") == "Cell";
+        fields.emplace_back(h5_->read_attribute_int(p, "position"), f,
+                            static_cast<int>(h5_->read_attribute_int(p, "components")), cell);
+      }
+      std::sort(fields.begin(), fields.end());
+      times_.push_back(t);
+      step_mesh_.push_back(grid);
+      point_fields_.emplace_back();
+      cell_fields_.emplace_back();
+      for (const auto& [pos, fname, comps, cell] : fields)
+        (cell ? cell_fields_ : point_fields_).back().emplace_back(fname, comps);
+    }
+    // Grids no kept step uses are dropped; the run resumes on the grid of its last kept step
+    // (the restored state's topology).
+    const int keep = step_mesh_.empty() || meshes_.empty() ? 0 : step_mesh_.back() + 1;
+    meshes_.resize(keep);
+    if (keep > 0) {
+      const std::string mg = mesh_group(keep - 1);
+      geometry_ = h5_->read_doubles(mg + "/geometry");
+      topology_ = h5_->read_ints(mg + "/topology");
+      bool uniform = true;
+      if (mesh.coords != geometry_ || topology_array(mesh, uniform) != topology_)
+        throw std::runtime_error(
+            "cannot resume output '" + h5 + "': its last kept step is on a grid of " +
+            std::to_string(meshes_.back().num_nodes) + " nodes and " +
+            std::to_string(meshes_.back().num_cells) + " cells, this run's mesh has " +
+            std::to_string(mesh.num_nodes()) + " nodes and " + std::to_string(mesh.num_cells()) +
+            " cells (or other coordinates or cells)");
+    }
+    for (const std::string& g : drop) h5_->remove(g);
+    // Steps beyond a gap are unreachable by the numbering: drop them as well.
+    for (const std::string& m : h5_->list("/"))
+      if (m.rfind("step_", 0) == 0 && std::atoi(m.c_str() + 5) >= num_steps()) h5_->remove("/" + m);
+    for (const std::string& m : h5_->list("/"))
+      if (m.rfind("mesh_", 0) == 0 && std::atoi(m.c_str() + 5) >= keep) h5_->remove("/" + m);
+    if (keep == 0) {
+      write_mesh(mesh);  // the first grid (of a new series, or of a file without descriptions)
+    }
+  } else {
+    h5_ = std::make_unique<Hdf5File>(h5, Hdf5File::Mode::write_truncate);
+    write_mesh(mesh);
+  }
+  h5_->flush();
+  write_xml();
+}
+
+void XdmfWriter::set_mesh(const Mesh& mesh) {
+  if (!meshes_.empty() && mesh.coords == geometry_) {
+    bool uniform = true;
+    if (topology_array(mesh, uniform) == topology_) return;
+  }
+  write_mesh(mesh);
+  h5_->flush();
+}
+
+XdmfWriter::~XdmfWriter() = default;
+
+std::string XdmfWriter::xdmf_path() const {
+  return dir_ + "/" + name_ + ".xdmf";
+}
+std::string XdmfWriter::h5_path() const {
+  return dir_ + "/" + name_ + ".h5";
+}
+
+void XdmfWriter::write_mesh(const Mesh& mesh) {
+  if (mesh.blocks.empty() || mesh.num_cells() == 0)
+    throw std::invalid_argument("XdmfWriter: the mesh has no volume cells");
+  bool uniform = true;
+  std::vector<int> topo = topology_array(mesh, uniform);
+  const std::string h5_name = name_ + ".h5", mg = mesh_group(num_meshes());
+  MeshInfo mi;
+  mi.num_nodes = mesh.num_nodes();
+  mi.num_cells = mesh.num_cells();
+  h5_->write(mg + "/geometry", mesh.coords.data(), mi.num_nodes, 3);
+  mi.geometry_xml = "<Geometry GeometryType=\"XYZ\">" +
+                    data_item(h5_name, mg + "/geometry", mi.num_nodes, 3, false) + "</Geometry>";
+  const std::string n_cells = std::to_string(mi.num_cells);
   if (uniform) {
     const CellType t = mesh.blocks[0].type;
     const int npc = cell_num_nodes(t);
-    h5_->write("/mesh/topology", topo.data(), num_cells_, npc);
-    topology_xml_ = std::string("<Topology TopologyType=\"") + xdmf_type(t).name +
-                    "\" NumberOfElements=\"" + n_cells + "\" NodesPerElement=\"" +
-                    std::to_string(npc) + "\">" +
-                    data_item(h5_name, "/mesh/topology", num_cells_, npc, true) + "</Topology>";
+    h5_->write(mg + "/topology", topo.data(), mi.num_cells, npc);
+    mi.topology_xml = std::string("<Topology TopologyType=\"") + xdmf_type(t).name +
+                      "\" NumberOfElements=\"" + n_cells + "\" NodesPerElement=\"" +
+                      std::to_string(npc) + "\">" +
+                      data_item(h5_name, mg + "/topology", mi.num_cells, npc, true) + "</Topology>";
   } else {
-    h5_->write("/mesh/topology", topo.data(), static_cast<int64_t>(topo.size()), 1);
-    topology_xml_ =
+    h5_->write(mg + "/topology", topo.data(), static_cast<int64_t>(topo.size()), 1);
+    mi.topology_xml =
         "<Topology TopologyType=\"Mixed\" NumberOfElements=\"" + n_cells + "\">" +
-        data_item(h5_name, "/mesh/topology", static_cast<int64_t>(topo.size()), 1, true) +
+        data_item(h5_name, mg + "/topology", static_cast<int64_t>(topo.size()), 1, true) +
         "</Topology>";
   }
+  // The description goes last: a grid without it is recognised as incomplete on resume.
+  h5_->write_attribute(mg, "num_nodes", static_cast<int64_t>(mi.num_nodes));
+  h5_->write_attribute(mg, "num_cells", static_cast<int64_t>(mi.num_cells));
+  h5_->write_attribute(mg, "geometry_xml", mi.geometry_xml);
+  h5_->write_attribute(mg, "topology_xml", mi.topology_xml);
+  meshes_.push_back(std::move(mi));
+  geometry_ = mesh.coords;
+  topology_ = std::move(topo);
 }
 
 void XdmfWriter::write_step(double time, const std::vector<OutputField>& point_data,
@@ -362,8 +444,9 @@ void XdmfWriter::write_step(double time, const std::vector<OutputField>& point_d
                                   std::to_string(expected) + " (" + std::to_string(count) + " x " +
                                   std::to_string(f.components) + ")");
   };
-  for (const auto& f : point_data) check(f, num_nodes_, "point");
-  for (const auto& f : cell_data) check(f, num_cells_, "cell");
+  const MeshInfo& grid = meshes_.back();
+  for (const auto& f : point_data) check(f, grid.num_nodes, "point");
+  for (const auto& f : cell_data) check(f, grid.num_cells, "cell");
 
   const int k = num_steps();
   const std::string g = step_group(k);
@@ -380,13 +463,15 @@ void XdmfWriter::write_step(double time, const std::vector<OutputField>& point_d
     h5_->write_attribute(p, "components", static_cast<int64_t>(s));
     (cell ? cf : pf).emplace_back(f.name, s);
   };
-  for (const auto& f : point_data) write_field(f, num_nodes_, false);
-  for (const auto& f : cell_data) write_field(f, num_cells_, true);
+  for (const auto& f : point_data) write_field(f, grid.num_nodes, false);
+  for (const auto& f : cell_data) write_field(f, grid.num_cells, true);
+  h5_->write_attribute(g, "mesh", static_cast<int64_t>(num_meshes() - 1));
   // The time goes last: a step without it is recognised as incomplete on resume.
   h5_->write_attribute(g, "time", time);
   h5_->flush();
 
   times_.push_back(time);
+  step_mesh_.push_back(num_meshes() - 1);
   point_fields_.push_back(std::move(pf));
   cell_fields_.push_back(std::move(cf));
   write_xml();
@@ -404,10 +489,11 @@ void XdmfWriter::write_xml() const {
     const std::string g = step_group(k);
     x += "      <Grid Name=\"" + g.substr(1) + "\" GridType=\"Uniform\">\n";
     x += "        <Time Value=\"" + fmt(times_[k]) + "\"/>\n";
-    x += "        " + topology_xml_ + "\n";
-    x += "        " + geometry_xml_ + "\n";
+    const MeshInfo& grid = meshes_[step_mesh_[k]];
+    x += "        " + grid.topology_xml + "\n";
+    x += "        " + grid.geometry_xml + "\n";
     auto attrs = [&](const std::vector<std::pair<std::string, int>>& fields, bool cell) {
-      const int count = cell ? num_cells_ : num_nodes_;
+      const int count = cell ? grid.num_cells : grid.num_nodes;
       for (const auto& [fname, comps] : fields) {
         x += "        <Attribute Name=\"" + xml_escape(fname) + "\" AttributeType=\"" +
              attribute_type(comps) + "\" Center=\"" + (cell ? "Cell" : "Node") + "\">";

@@ -1,7 +1,8 @@
 // XdmfWriter: the .xdmf is well-formed XDMF 3 whose every DataItem names an array of the .h5
 // with the stated shape; field values round trip (2D vectors padded to 3, 2x2 tensors to 3x3);
 // quadratic cells are written in VTK's node order (checked against VTK's reference
-// coordinates); mixed blocks give a Mixed topology; resume keeps earlier steps only.
+// coordinates); mixed blocks give a Mixed topology; resume keeps earlier steps only; a
+// topology change writes a new grid.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -563,6 +564,61 @@ TEST(XdmfWriter, ResumeRefusesADifferentMesh) {
   } catch (const std::runtime_error& e) {
     EXPECT_THAT(e.what(), HasSubstr("cannot resume"));
   }
+}
+
+// A topology change (set_mesh): the steps after it are on a new grid, earlier ones keep theirs;
+// an unchanged mesh is no change; a resume drops the grids only dropped steps used, and
+// resumes on the last kept step's grid only.
+TEST(XdmfWriter, SetMeshStartsANewGrid) {
+  const std::string dir = fresh_dir("xdmf_set_mesh");
+  const Mesh small = tri6_mesh(1, 1), large = tri6_mesh(2, 1);
+  auto field = [](const Mesh& m, double v) {
+    return OutputField{"p", 1, std::vector<double>(m.num_nodes(), v)};
+  };
+  {
+    XdmfWriter w(dir, "fluid", small);
+    w.write_step(0.1, {field(small, 1)});
+    w.set_mesh(small);  // unchanged
+    EXPECT_EQ(w.num_meshes(), 1);
+    w.write_step(0.2, {field(small, 2)});
+    w.set_mesh(large);
+    EXPECT_THROW(w.write_step(0.3, {field(small, 3)}), std::invalid_argument);
+    w.write_step(0.3, {field(large, 3)});
+    w.set_mesh(small);  // back: a third grid (grids are not searched for a match)
+    w.write_step(0.4, {field(small, 4)});
+    EXPECT_EQ(w.num_meshes(), 3);
+  }
+  {
+    const Xml root = XmlParser(slurp(dir + "/fluid.xdmf")).parse();
+    int items = 0;
+    check_data_items(root, dir, "fluid.h5", &items);
+    EXPECT_EQ(items, 4 * 3);
+    const auto grids = root.children.at(0).children.at(0).all("Grid");
+    ASSERT_EQ(grids.size(), 4u);
+    std::vector<std::string> geometry;
+    for (const Xml* g : grids)
+      geometry.push_back(g->all("Geometry").at(0)->all("DataItem").at(0)->text);
+    EXPECT_EQ(geometry, (std::vector<std::string>{
+                            "fluid.h5:/mesh/geometry", "fluid.h5:/mesh/geometry",
+                            "fluid.h5:/mesh_000001/geometry", "fluid.h5:/mesh_000002/geometry"}));
+  }
+  {
+    // Resume at t = 0.3 (on the large grid): the third grid goes, the large mesh goes on.
+    EXPECT_THROW(XdmfWriter(dir, "fluid", small, 0.3), std::runtime_error);
+  }
+  {
+    XdmfWriter w(dir, "fluid", large, 0.3);
+    EXPECT_EQ(w.num_steps(), 3);
+    EXPECT_EQ(w.num_meshes(), 2);
+    w.write_step(0.35, {field(large, 5)});
+  }
+  Hdf5File h5(dir + "/fluid.h5", Hdf5File::Mode::read);
+  EXPECT_EQ(h5.list("/"), (std::vector<std::string>{"mesh", "mesh_000001", "step_000000",
+                                                    "step_000001", "step_000002", "step_000003"}));
+  EXPECT_EQ(h5.read_attribute_int("/step_000003", "mesh"), 1);
+  int items = 0;
+  check_data_items(XmlParser(slurp(dir + "/fluid.xdmf")).parse(), dir, "fluid.h5", &items);
+  EXPECT_EQ(items, 4 * 3);
 }
 
 }  // namespace
