@@ -2,6 +2,7 @@
 //
 //   fsci run SCENE.yaml [--output DIR] [--set key=value]... [--restart] [--quiet|--verbose]
 //   fsci check SCENE.yaml [--set key=value]...
+//   fsci bench coupling SCENE.yaml [--steps N] [--sweep KEY=v1,v2,...] [--out DIR]
 //   fsci version
 //   fsci help [COMMAND]         (or --help after any command)
 //
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/bench/CouplingBench.hpp"
 #include "core/util/Allocator.hpp"
 #include "coupling/Simulation.hpp"
 
@@ -22,6 +24,7 @@ constexpr const char* kUsage =
     "usage:\n"
     "  fsci run SCENE.yaml [options]    run a scene; writes out/<scene>/ (or --output DIR)\n"
     "  fsci check SCENE.yaml [--set ..] validate the config and its meshes; run nothing\n"
+    "  fsci bench coupling SCENE.yaml   the scene with every coupling algorithm, one table\n"
     "  fsci version                     print the version\n"
     "  fsci help [run|check]            this text, or a command's options\n"
     "\n"
@@ -41,6 +44,7 @@ constexpr const char* kRunHelp =
     "                       --set time.dt=0.005 --set fields.structure.bodies[0].mesh.cells=32\n"
     "                       (repeatable; VALUE is YAML: 3, 1e-6, word, [1, 2])\n"
     "      --restart        continue from the checkpoint in the output folder\n"
+    "      --steps N        stop after N time steps\n"
     "  -q, --quiet          only warnings, errors and the result on the console\n"
     "  -v, --verbose        also Newton iterations on the console\n"
     "  -h, --help           this text\n"
@@ -75,6 +79,8 @@ int main(int argc, char** argv) {
       std::cout << kRunHelp;
     else if (args.size() > 1 && args[1] == "check")
       std::cout << kCheckHelp;
+    else if (args.size() > 1 && args[1] == "bench")
+      std::cout << fsci::app::kBenchCouplingHelp;
     else
       std::cout << kUsage;
     return 0;
@@ -82,6 +88,15 @@ int main(int argc, char** argv) {
   if (cmd == "version" || cmd == "--version") {
     std::cout << "fsci " << FSCI_VERSION << " (" << FSCI_GIT_HASH << ")\n";
     return 0;
+  }
+  if (cmd == "bench") {
+    if (args.size() > 1 && args[1] == "coupling")
+      return fsci::app::bench_coupling(std::vector<std::string>(args.begin() + 2, args.end()));
+    if (args.size() > 1 && (args[1] == "-h" || args[1] == "--help")) {
+      std::cout << fsci::app::kBenchCouplingHelp;
+      return 0;
+    }
+    return bad_usage("'fsci bench' needs a study: coupling", fsci::app::kBenchCouplingHelp);
   }
   if (cmd != "run" && cmd != "check") return bad_usage("unknown command '" + cmd + "'", kUsage);
 
@@ -112,6 +127,12 @@ int main(int argc, char** argv) {
       opt.output_dir = a.substr(9);
     } else if (!opt.check_only && a == "--restart") {
       opt.restart = true;
+    } else if (!opt.check_only && a == "--steps") {
+      const std::string* v = value("N");
+      if (!v || v->find_first_not_of("0123456789") != std::string::npos || v->empty() ||
+          std::stoll(*v) < 1 || std::stoll(*v) > 1000000000)
+        return bad_usage("--steps needs a positive whole number", help);
+      opt.max_steps = std::stoi(*v);
     } else if (a == "-q" || a == "--quiet") {
       opt.quiet = true;
     } else if (a == "-v" || a == "--verbose") {

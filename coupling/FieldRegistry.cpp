@@ -1,12 +1,11 @@
 // The field kinds a scene can name. Each kind's parse phase raises every input error; its build
 // phase assembles nothing until the run starts. New kinds (contact) register here.
+#include <algorithm>
 #include <optional>
 
-#include "coupling/Scene.hpp"
-
-#include <algorithm>
-
+#include "core/field/InterfaceSurface.hpp"
 #include "core/mesh/MeshFromConfig.hpp"
+#include "coupling/Scene.hpp"
 #include "fluid/FluidFieldFactory.hpp"
 #include "fluid/xfem/XfemConfig.hpp"
 #include "fluid/xfem/XfemFluidField.hpp"
@@ -50,34 +49,63 @@ core::MemoryEstimate field_memory(const core::MeshSize& mesh, int components,
                                      p.gmres_restart + 10, preconditioner_fill(p));
 }
 
+// The structure's coupling surface before the field is built. The field numbers the nodes of
+// all bodies together, in body order, and names a body's face sets "body/set": the same
+// numbering and names here, so this is the surface StructureField::interface_surface() gives.
+std::optional<core::InterfaceSurface> structure_surface(const structure::StructureConfig& c) {
+  if (c.interface.empty()) return std::nullopt;
+  core::Mesh all;
+  std::vector<int> offset;
+  for (const auto& b : c.bodies) {
+    offset.push_back(all.num_nodes());
+    all.coords.insert(all.coords.end(), b.mesh.coords.begin(), b.mesh.coords.end());
+  }
+  std::vector<std::string> sets, tags;
+  for (const auto& r : c.interface) {
+    const auto& body = c.bodies.at(r.body);
+    sets.push_back(body.name + "/" + r.name);
+    tags.push_back(r.name);
+    const core::CellBlock* src = body.mesh.find_face_set(r.name);
+    if (!src) continue;  // make_interface_surface names the missing set
+    core::CellBlock fs = *src;
+    for (int& n : fs.connectivity) n += offset[r.body];
+    fs.name = sets.back();
+    all.face_sets[fs.name] = std::move(fs);
+  }
+  return core::make_interface_surface(all, sets, std::move(tags));
+}
+
 }  // namespace
 
 const std::vector<FieldKind>& field_kinds() {
   static const std::vector<FieldKind> kinds = [] {
     std::vector<FieldKind> k;
-    k.push_back({"structure",
-                 [](const core::ConfigNode& n, const core::FieldContext& ctx) {
-                   return std::static_pointer_cast<void>(
-                       std::make_shared<structure::StructureConfig>(
-                           structure::parse_structure_config(n, ctx)));
-                 },
-                 [](std::shared_ptr<void> p) -> std::unique_ptr<core::Field> {
-                   return structure::make_structure_field(
-                       std::move(*std::static_pointer_cast<structure::StructureConfig>(p)));
-                 },
-                 [](const std::shared_ptr<void>& p) {
-                   // One solve over all bodies: the sizes add, the fill is that of the sum.
-                   const auto& c = *std::static_pointer_cast<structure::StructureConfig>(p);
-                   core::MeshSize all;
-                   for (const auto& b : c.bodies) {
-                     const core::MeshSize m = core::mesh_size(b.mesh);
-                     all.dim = m.dim;
-                     all.nodes_per_cell = std::max(all.nodes_per_cell, m.nodes_per_cell);
-                     all.nodes += m.nodes;
-                     all.cells += m.cells;
-                   }
-                   return field_memory(all, c.dim, c.linear, c.linear_solver_given);
-                 }});
+    k.push_back(
+        {"structure",
+         [](const core::ConfigNode& n, const core::FieldContext& ctx) {
+           return std::static_pointer_cast<void>(std::make_shared<structure::StructureConfig>(
+               structure::parse_structure_config(n, ctx)));
+         },
+         [](std::shared_ptr<void> p) -> std::unique_ptr<core::Field> {
+           return structure::make_structure_field(
+               std::move(*std::static_pointer_cast<structure::StructureConfig>(p)));
+         },
+         [](const std::shared_ptr<void>& p) {
+           // One solve over all bodies: the sizes add, the fill is that of the sum.
+           const auto& c = *std::static_pointer_cast<structure::StructureConfig>(p);
+           core::MeshSize all;
+           for (const auto& b : c.bodies) {
+             const core::MeshSize m = core::mesh_size(b.mesh);
+             all.dim = m.dim;
+             all.nodes_per_cell = std::max(all.nodes_per_cell, m.nodes_per_cell);
+             all.nodes += m.nodes;
+             all.cells += m.cells;
+           }
+           return field_memory(all, c.dim, c.linear, c.linear_solver_given);
+         },
+         [](const std::shared_ptr<void>& p) -> std::optional<core::InterfaceSurface> {
+           return structure_surface(*std::static_pointer_cast<structure::StructureConfig>(p));
+         }});
     k.push_back({"fluid",
                  [](const core::ConfigNode& n, const core::FieldContext& ctx) {
                    auto c = std::make_shared<FluidChoice>();
@@ -100,6 +128,13 @@ const std::vector<FieldKind>& field_kinds() {
                    if (!c.body_fitted) return core::MemoryEstimate{};
                    const auto& f = *c.body_fitted;
                    return field_memory(core::mesh_size(f.mesh), f.dim + 1, f.linear, true);
+                 },
+                 [](const std::shared_ptr<void>& p) -> std::optional<core::InterfaceSurface> {
+                   // The XFEM fluid's interface is the embedded body's, not a face set.
+                   const auto& c = *std::static_pointer_cast<FluidChoice>(p);
+                   if (!c.body_fitted || c.body_fitted->interface.empty()) return std::nullopt;
+                   return core::make_interface_surface(
+                       c.body_fitted->mesh, c.body_fitted->interface, c.body_fitted->interface);
                  }});
     return k;
   }();

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/config/SolverConfig.hpp"
+#include "coupling/CouplingFactory.hpp"
 #include "coupling/StructureContact.hpp"
 #include "spdlog/fmt/fmt.h"
 
@@ -107,11 +108,50 @@ Scene build_scene(const core::Config& config, bool build_fields) {
   for (const auto& [kind, handle] : parsed)
     if (kind->name == "structure") structure_handle = handle;
   const std::shared_ptr<void> contact = parse_structure_contact(fields, structure_handle, ctx);
-  if (parsed.size() > 1 || root.has("coupling")) {
-    // The coupling algorithms (Dirichlet-Neumann, monolithic) come in their own issue.
-    root.error(parsed.size() > 1 ? "fields" : "coupling",
-               "coupled scenes (more than one field, or a 'coupling' section) are not supported "
-               "yet in this version; run the fields separately");
+  auto find =
+      [&](const std::string& name) -> const std::pair<const FieldKind*, std::shared_ptr<void>>* {
+    for (const auto& p : parsed)
+      if (p.first->name == name) return &p;
+    return nullptr;
+  };
+  if (root.has("coupling")) {
+    const core::ConfigNode c = root.child("coupling");
+    scene.coupling_params = parse_coupling(c);
+    // The coupled pair and its interface, checked before any field is built.
+    const auto* s = find("structure");
+    const auto* f = find("fluid");
+    if (!s || !f)
+      root.error("coupling", std::string("a 'coupling' section couples fields.structure and "
+                                         "fields.fluid, but the scene has no ") +
+                                 (!s ? "structure" : "fluid") + " field");
+    const auto ss = s->first->surface(s->second);
+    const auto fs = f->first->surface(f->second);
+    if (!ss || !fs)
+      root.error("coupling", std::string("the coupling needs the interface on both sides, but ") +
+                                 (!ss ? "fields.structure" : "fields.fluid") +
+                                 " names no 'interface' (the boundary tag of its side of the "
+                                 "coupling surface, e.g. interface: " +
+                                 (!ss ? "wet" : "flag") + ")");
+    if (ss->face_type != fs->face_type &&
+        scene.coupling_params->mapping.kind == MappingKind::matching)
+      c.error("mapping", "the two interfaces have different face types (" +
+                             std::string(core::cell_name(ss->face_type)) + ", " +
+                             std::string(core::cell_name(fs->face_type)) +
+                             "): they cannot match node for node; use mapping: nearest-projection "
+                             "or rbf");
+    try {
+      build_mapping(scene.coupling_params->mapping, *ss, *fs);
+    } catch (const MappingError& e) {
+      c.error("mapping", std::string("interface mapping from the structure's '") +
+                             ss->tags.front() + "' to the fluid's '" + fs->tags.front() +
+                             "': " + e.what());
+    }
+    if (scene.coupling_params->algorithm == CouplingAlgorithmKind::monolithic)
+      c.error("algorithm",
+              "the monolithic algorithm is not in this version yet; use dirichlet-neumann");
+  } else if (parsed.size() > 1) {
+    root.error("fields", "the scene names " + std::to_string(parsed.size()) +
+                             " fields but no 'coupling' section that says how they interact");
   }
   // Before any work: every key in the file must have been asked for.
   config.check_unknown_keys();
@@ -129,16 +169,34 @@ Scene build_scene(const core::Config& config, bool build_fields) {
                    "factor (solver: {linear: {type: cg}} for a symmetric structure, {type: "
                    "gmres, ilut_fill_factor: 2} otherwise)");
 
-  if (build_fields)
+  if (build_fields) {
     for (auto& [kind, handle] : parsed) {
       scene.fields.push_back(kind->build(handle));
       if (kind->name == "structure") attach_structure_contact(*scene.fields.back(), contact);
     }
+    if (scene.coupling_params) {
+      core::Field* structure = nullptr;
+      core::Field* fluid = nullptr;
+      for (auto& fld : scene.fields) {
+        if (fld->name() == "structure") structure = fld.get();
+        if (fld->name() == "fluid") fluid = fld.get();
+      }
+      scene.coupling = make_coupling(*scene.coupling_params, *structure, *fluid, scene.dimension);
+    }
+  }
   scene.summary =
       fmt::format("scene '{}', {}D, t in [{:.6g}, {:.6g}], dt = {:.6g}, fields:", scene.name,
                   scene.dimension, scene.time.start, scene.time.end, scene.time.dt);
   for (const auto& [kind, handle] : parsed) scene.summary += " " + kind->name;
   if (contact) scene.summary += " + contact";
+  if (scene.coupling_params) {
+    const auto& c = *scene.coupling_params;
+    scene.summary += std::string(", coupling: ") + algorithm_word(c.algorithm);
+    if (c.algorithm == CouplingAlgorithmKind::dirichlet_neumann)
+      scene.summary += std::string(" ") + scheme_word(c.scheme) + ", acceleration " +
+                       acceleration_word(c.acceleration.kind);
+    scene.summary += std::string(", mapping ") + mapping_word(c.mapping.kind);
+  }
   if (scene.memory.total() > 0)
     scene.summary += "; memory estimate " + scene.memory.describe() +
                      (scene.available_memory > 0

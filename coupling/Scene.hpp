@@ -5,6 +5,7 @@
 // keys, so bad input stops before anything is assembled; then it builds the fields.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,8 @@
 #include "core/la/ThreadPlan.hpp"
 #include "core/time/TimeLoop.hpp"
 #include "core/util/MemoryEstimate.hpp"
+#include "coupling/CouplingAlgorithm.hpp"
+#include "coupling/CouplingParams.hpp"
 
 namespace fsci::coupling {
 
@@ -30,15 +33,19 @@ struct Scene {
   OutputParams output;
   core::ThreadRequest threads;  // solver.threads (the run applies it before the first step)
   std::vector<std::unique_ptr<core::Field>> fields;
+  // Present when the config has a `coupling` section (built after the fields).
+  std::optional<CouplingParams> coupling_params;
+  std::unique_ptr<CouplingAlgorithm> coupling;
   std::string summary;          // one paragraph for `fsci check` and run.log
   core::MemoryEstimate memory;  // of all fields, before they are built
   double available_memory = 0;  // bytes (0: unknown)
 };
 
-// Parses and validates everything (throws core::InputError); estimates the memory the fields
-// will need and rejects a scene that does not fit in the available memory (an InputError at
-// `fields` with the estimate and a remedy); then, if `build_fields`, builds the fields
-// (`fsci check` stops after validation).
+// Parses and validates everything (throws core::InputError), including the coupling: both
+// fields name an interface and the mapping finds a partner for every node; estimates the memory
+// the fields will need and rejects a scene that does not fit in the available memory (an
+// InputError at `fields` with the estimate and a remedy); then, if `build_fields`, builds the
+// fields and the coupling algorithm (`fsci check` stops after validation).
 Scene build_scene(const core::Config& config, bool build_fields = true);
 
 // The registry of field kinds: a parse phase (all InputErrors) and a build phase per kind.
@@ -51,6 +58,9 @@ struct FieldKind {
   // The memory the field will need, from its parsed section (meshes, unknowns, solver); may be
   // empty for kinds without an estimate.
   std::function<core::MemoryEstimate(const std::shared_ptr<void>&)> estimate;
+  // The interface surface the parsed section describes (reference configuration, the field's
+  // node numbering), or nothing when the section names no interface.
+  std::function<std::optional<core::InterfaceSurface>(const std::shared_ptr<void>&)> surface;
 };
 const std::vector<FieldKind>& field_kinds();
 

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <map>
 #include <new>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,15 +28,29 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// One step for every field of an uncoupled scene (exactly one field for now).
+// One step of the scene: the coupling algorithm of a coupled scene, else every field on its
+// own (an uncoupled scene has exactly one).
 class SceneStepper : public core::TimeStepper {
  public:
-  SceneStepper(Scene& scene, core::CsvMonitor& monitor, const std::string& out_dir)
-      : scene_(scene), monitor_(monitor), out_dir_(out_dir) {}
+  SceneStepper(Scene& scene, core::CsvMonitor& monitor, const std::string& out_dir,
+               core::CsvMonitor* residuals, double end_time)
+      : scene_(scene),
+        monitor_(monitor),
+        out_dir_(out_dir),
+        residuals_(residuals),
+        end_time_(end_time) {}
 
   core::StepOutcome try_step(int /*step*/, double t, double dt) override {
     step_start_ = std::chrono::steady_clock::now();
     core::StepOutcome out;
+    if (scene_.coupling) {
+      const CouplingReport rep = scene_.coupling->solve_step(t + dt, dt);
+      out.converged = rep.converged;
+      out.iterations = rep.iterations;
+      out.failure = rep.failure;
+      last_iterations_ = rep.iterations;
+      return out;
+    }
     out.converged = true;
     for (auto& f : scene_.fields) {
       f->prepare_step(t + dt, dt);
@@ -53,22 +68,38 @@ class SceneStepper : public core::TimeStepper {
   }
 
   void restore() override {
+    if (scene_.coupling) {
+      scene_.coupling->reject_step();
+      return;
+    }
     for (auto& f : scene_.fields) f->reject_step();
   }
 
   int stop_requested() const override { return core::stop_signal(); }
 
   void accept(int step, double t_new, double dt) override {
-    for (auto& f : scene_.fields) f->commit_step();
+    if (scene_.coupling)
+      scene_.coupling->commit_step();
+    else
+      for (auto& f : scene_.fields) f->commit_step();
     std::map<std::string, double> row;
     row["iterations"] = last_iterations_;
+    if (scene_.coupling) {
+      scene_.coupling->monitor(row);
+      // Every iteration's residual (coupling.csv: the convergence history per step).
+      const auto& rep = scene_.coupling->last_report();
+      for (size_t k = 0; k < rep.residuals.size() && residuals_; ++k)
+        residuals_->write_row(
+            step, t_new,
+            {{"iteration", static_cast<double>(k + 1)}, {"residual", rep.residuals[k]}});
+    }
     for (auto& f : scene_.fields) f->monitor(row);
     row["wall_time"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start_).count();
     monitor_.write_row(step, t_new, row);
     last_row_ = std::move(row);
     const auto& o = scene_.output;
-    const bool last = std::abs(t_new - scene_.time.end) <= 1e-12 * std::max(1.0, std::abs(t_new));
+    const bool last = std::abs(t_new - end_time_) <= 1e-12 * std::max(1.0, std::abs(t_new));
     if (o.write_fields && ((o.every > 0 && step % o.every == 0) || last)) {
       for (auto& f : scene_.fields) f->write_output(t_new);
       written_step_ = step;
@@ -87,6 +118,7 @@ class SceneStepper : public core::TimeStepper {
     cp.dt = dt;
     cp.strings["scene"] = scene_.name;  // a --restart of another scene is refused
     for (auto& f : scene_.fields) f->save(cp);
+    if (scene_.coupling) scene_.coupling->save(cp);
     cp.write((fs::path(out_dir_) / "checkpoint.h5").string());
     checkpoint_step_ = step;
   }
@@ -116,6 +148,8 @@ class SceneStepper : public core::TimeStepper {
   Scene& scene_;
   core::CsvMonitor& monitor_;
   std::string out_dir_;
+  core::CsvMonitor* residuals_;
+  double end_time_;  // of this run (--steps may end it before the scene's end)
   std::chrono::steady_clock::time_point step_start_;
   int last_iterations_ = 0, last_step_ = -1, written_step_ = -1, checkpoint_step_ = -1;
   double last_time_ = 0, last_dt_ = 0;
@@ -264,6 +298,8 @@ int run_simulation(const RunOptions& opt) {
   try {
     config.write_resolved((out / "config.yaml").string());
     std::vector<std::string> columns = {"iterations"};
+    if (scene.coupling)
+      for (auto& c : scene.coupling->monitor_columns()) columns.push_back(c);
     for (auto& f : scene.fields)
       for (auto& c : f->monitor_columns()) columns.push_back(c);
     columns.push_back("wall_time");
@@ -271,7 +307,10 @@ int run_simulation(const RunOptions& opt) {
     int steps_done = 0;
     double t0 = scene.time.start, dt_start = 0.0;
     core::TimeLoopParams tp = scene.time;
+    if (scene.coupling) scene.coupling->initialize(t0);
     if (opt.restart) {
+      // The fields loaded the checkpoint above; the coupling's state follows its initialize().
+      if (scene.coupling) scene.coupling->load(cp);
       steps_done = cp.step;
       t0 = cp.time;
       // A run that was cut back continues with the step it would have taken next.
@@ -279,10 +318,16 @@ int run_simulation(const RunOptions& opt) {
       log->info("restarting from step {} at t = {} with dt = {} ({})", cp.step, cp.time, dt_start,
                 cp_path.string());
     }
+    if (opt.max_steps > 0) tp.end = std::min(tp.end, t0 + opt.max_steps * tp.dt);
     for (auto& f : scene.fields) f->open_output(out.string(), opt.restart, t0);
     core::CsvMonitor monitor((out / "monitor.csv").string(), columns,
                              opt.restart ? steps_done : -1);
-    SceneStepper stepper(scene, monitor, out.string());
+    std::optional<core::CsvMonitor> residuals;
+    if (scene.coupling)
+      residuals.emplace((out / "coupling.csv").string(),
+                        std::vector<std::string>{"iteration", "residual"},
+                        opt.restart ? steps_done : -1);
+    SceneStepper stepper(scene, monitor, out.string(), residuals ? &*residuals : nullptr, tp.end);
     if (!opt.restart && scene.output.write_fields)
       for (auto& f : scene.fields) f->write_output(t0);  // the initial state
 

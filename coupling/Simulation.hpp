@@ -19,6 +19,7 @@ struct RunOptions {
   std::string output_dir;              // "" = out/<scene>
   std::vector<std::string> overrides;  // "a.b=c"
   bool restart = false;
+  int max_steps = 0;  // > 0: stop after this many steps (time.end moved forward)
   bool check_only = false;
   bool quiet = false, verbose = false;
 };

@@ -129,12 +129,13 @@ void FluidAssembler::loop(int block, const KernelParams& kp, const State& s,
   std::vector<double> body(s.body ? static_cast<size_t>(nq) * D : 0);
   std::vector<double> R(E::N), K(with_matrix ? E::N * E::N : 0);
   int gd[E::N];
-  double X[E::NU * D], u[E::NV], p[E::NP], h[E::NV];
+  double X[E::NU * D], u[E::NV], p[E::NP], h[E::NV], w[E::NV];
   typename E::Data data;
   data.X = X;
   data.u = u;
   data.p = p;
   data.hist = s.hist ? h : nullptr;
+  data.w = s.grid_velocity ? w : nullptr;
   data.body = s.body ? body.data() : nullptr;
   const int ncells = cells ? static_cast<int>(cells->size()) : blk.num_cells();
   for (int ci = 0; ci < ncells; ++ci) {
@@ -147,6 +148,8 @@ void FluidAssembler::loop(int block, const KernelParams& kp, const State& s,
     for (int k = 0; k < E::NP; ++k) p[k] = (*s.x)[gd[E::NV + k]];
     if (s.hist)
       for (int k = 0; k < E::NV; ++k) h[k] = (*s.hist)[gd[k]];
+    if (s.grid_velocity)
+      for (int k = 0; k < E::NV; ++k) w[k] = (*s.grid_velocity)[gd[k]];
     if (s.body) {
       for (int q = 0; q < nq; ++q) {
         double xq[3] = {0, 0, 0};

@@ -39,7 +39,9 @@ class FluidAssembler {
   struct State {
     const Eigen::VectorXd* x = nullptr;     // all DOFs (velocity and pressure)
     const Eigen::VectorXd* hist = nullptr;  // all DOFs; velocity entries = h (nullptr: zero)
-    double time = 0.0;                      // for the body force
+    // ALE: all DOFs; velocity entries = grid velocity w (nullptr: fixed mesh).
+    const Eigen::VectorXd* grid_velocity = nullptr;
+    double time = 0.0;                                    // for the body force
     const std::vector<core::Expression>* body = nullptr;  // D components, or nullptr
   };
 

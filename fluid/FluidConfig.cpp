@@ -188,8 +188,25 @@ FluidConfig parse_fluid_config(const ConfigNode& node, const core::FieldContext&
   c.newton = core::parse_newton(ctx, "fluid", nd, {"velocity", "pressure", "multipliers"});
   c.linear = core::parse_linear_solver(ctx, "fluid", core::LinearSolverParams{});
 
-  // Boundary conditions.
   std::vector<std::array<char, 3>> fixed(c.mesh.num_nodes(), {0, 0, 0});
+  // Mesh motion (the interface is parsed below, after the Dirichlet conditions).
+  c.mesh_motion = node.get_word("mesh_motion", {"fixed", "ale"}, "fixed") == "ale"
+                      ? MeshMotionKind::ale
+                      : MeshMotionKind::fixed;
+  if (auto a = node.optional_child("ale")) {
+    if (c.mesh_motion != MeshMotionKind::ale)
+      node.error("ale", "an 'ale' section needs mesh_motion: ale");
+    c.ale.poisson = a->get_number("poisson", c.ale.poisson, core::Range{-1.0, 0.5, true, true});
+    c.ale.distance_stiffening =
+        a->get_number("distance_stiffening", c.ale.distance_stiffening, core::Range::closed(0, 4));
+    c.ale.jacobian_stiffening =
+        a->get_number("jacobian_stiffening", c.ale.jacobian_stiffening, core::Range::closed(0, 4));
+    c.interface_velocity = a->get_word("interface_velocity", {"mesh", "given"}, "mesh") == "mesh"
+                               ? InterfaceVelocity::mesh
+                               : InterfaceVelocity::given;
+  }
+
+  // Boundary conditions.
   for (const auto& d : node.sequence("dirichlet")) {
     DirichletCondition bc;
     bc.boundary = d.get_string("boundary");

@@ -16,6 +16,7 @@
 #include "core/mesh/Mesh.hpp"
 #include "core/nonlinear/NewtonSolver.hpp"
 #include "fluid/FluidParams.hpp"
+#include "fluid/ale/MeshMotion.hpp"
 
 namespace fsci::fluid {
 
@@ -49,6 +50,14 @@ struct PointMonitor {
   PointQuantity quantity = PointQuantity::pressure;
 };
 
+// The mesh: fixed (Eulerian), or ALE, following the coupling interface (fluid/ale/).
+enum class MeshMotionKind { fixed, ale };
+
+// What the interface's Dirichlet velocity is on an ALE mesh: the grid velocity of the
+// interface nodes (mesh: u = w on the moving wall, consistent with the fluid's time scheme),
+// or the velocities the coupling passes (given: the structure's).
+enum class InterfaceVelocity { mesh, given };
+
 struct FluidConfig {
   core::Mesh mesh;
   int dim = 2;
@@ -76,9 +85,14 @@ struct FluidConfig {
   core::Expression pressure_fix_value;
 
   // The coupling surface: face sets whose velocity is Dirichlet data given by solve_step's
-  // input (zero until given); solve_step returns the consistent nodal forces on their nodes.
+  // input (zero until given; with ALE, the grid velocity of its nodes, see interface_velocity)
+  // and whose nodes the ALE mesh motion moves; solve_step returns the consistent nodal forces on
+  // their nodes.
   std::vector<std::string> interface;
   std::vector<int> interface_nodes;  // sorted, unique
+  MeshMotionKind mesh_motion = MeshMotionKind::fixed;
+  MeshMotionParams ale;
+  InterfaceVelocity interface_velocity = InterfaceVelocity::mesh;
 
   std::vector<ForceMonitor> forces;
   std::vector<PointMonitor> points;

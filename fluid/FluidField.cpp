@@ -9,6 +9,7 @@
 #include "core/mesh/PointLocator.hpp"
 #include "fluid/FluidAssembler.hpp"
 #include "fluid/StaticCondensation.hpp"
+#include "spdlog/fmt/fmt.h"
 
 namespace fsci::fluid {
 
@@ -61,6 +62,7 @@ std::vector<std::pair<int, int>> touching_cells(const core::Mesh& mesh,
 FluidField::FluidField(FluidConfig config) : cfg_(std::move(config)) {
   const core::Mesh& mesh = cfg_.mesh;
   const int dim = cfg_.dim;
+  if (ale()) current_mesh_ = cfg_.mesh;
   dofs_.add_field({"velocity", dim, core::NodeSubset::all});
   dofs_.add_field({"pressure", 1,
                    cfg_.technology == ElementTechnology::taylor_hood ? core::NodeSubset::vertices
@@ -132,8 +134,9 @@ FluidField::FluidField(FluidConfig config) : cfg_(std::move(config)) {
   }
   core::build_pattern(mesh, dofs_, J_);
 
-  assembler_ =
-      std::make_unique<FluidAssembler>(mesh, dofs_, cfg_.technology, cfg_.quadrature_degree);
+  // The assembler integrates over the current configuration (ALE: the moved copy).
+  assembler_ = std::make_unique<FluidAssembler>(current_mesh(), dofs_, cfg_.technology,
+                                                cfg_.quadrature_degree);
   assembler_->set_condensation(condensation_.get());
   newton_ = std::make_unique<core::NewtonSolver>(cfg_.newton, core::make_linear_solver(cfg_.linear),
                                                  "fluid.newton");
@@ -160,6 +163,12 @@ FluidField::FluidField(FluidConfig config) : cfg_(std::move(config)) {
   for (const auto& fm : cfg_.forces) force_cells_.push_back(touching_cells(mesh, fm.nodes));
   iface_cells_ = touching_cells(mesh, surface_.nodes);
   forces_.assign(cfg_.forces.size(), {0, 0, 0});
+  if (ale()) {
+    mesh_motion_ = std::make_unique<MeshMotion>(mesh, surface_.nodes, cfg_.ale);
+    for (Eigen::VectorXd* v : {&dm_, &dm_n_, &dm_nm1_, &wm_n_, &hm_})
+      v->setZero(static_cast<Eigen::Index>(mesh.num_nodes()) * dim);
+    grid_velocity_.setZero(dofs_.num_dofs());
+  }
   if (!cfg_.points.empty()) locator_ = std::make_unique<core::PointLocator>(mesh, 1e-8);
   point_values_.assign(cfg_.points.size(), std::numeric_limits<double>::quiet_NaN());
 
@@ -205,7 +214,45 @@ KernelParams FluidField::kernel_params() const {
 
 void FluidField::apply_dirichlet(double t) {
   for (const auto& b : bc_dofs_) x_[b.dof] = (*b.value)(cfg_.mesh.node(b.node), t);
+  set_interface_values();
+}
+
+void FluidField::set_interface_values() {
   for (const auto& b : iface_dofs_) x_[b.dof] = iface_velocity_(b.component, b.column);
+}
+
+bool FluidField::move_mesh(const Eigen::VectorXd& d, std::string* why) {
+  if (!ale())
+    throw std::logic_error("FluidField::move_mesh: the mesh is fixed (mesh_motion: fixed)");
+  std::pair<int, int> worst{-1, -1};
+  const double q = min_jacobian_ratio(cfg_.mesh, d, &worst);
+  if (!(q > 0)) {
+    if (why) {
+      const auto& b = cfg_.mesh.blocks[worst.first];
+      const auto nodes = b.cell(worst.second);
+      double c[3] = {0, 0, 0};
+      for (int n : nodes)
+        for (int i = 0; i < cfg_.dim; ++i)
+          c[i] += (cfg_.mesh.node(n)[i] + d[n * cfg_.dim + i]) / nodes.size();
+      *why = fmt::format(
+          "the ALE mesh inverts: cell {} of block '{}' near ({:.4g}, {:.4g}{}) has det J / det J_0 "
+          "= {:.3g} after moving the interface (the interface moved too far for the mesh motion: "
+          "refine the mesh near the interface or stiffen the mesh motion, "
+          "fluid.ale.distance_stiffening; "
+          "or the coupling iteration is diverging)",
+          worst.second, b.name, c[0], c[1], cfg_.dim == 3 ? fmt::format(", {:.4g}", c[2]) : "", q);
+    }
+    return false;
+  }
+  dm_ = d;
+  const int dim = cfg_.dim;
+  for (int n = 0; n < cfg_.mesh.num_nodes(); ++n)
+    for (int i = 0; i < dim; ++i) {
+      current_mesh_.node(n)[i] = cfg_.mesh.node(n)[i] + d[n * dim + i];
+      const int dof = dofs_.dof(0, n, i);
+      grid_velocity_[dof] = has_hist_ ? kp_.alpha0 * d[n * dim + i] - hm_[n * dim + i] : 0.0;
+    }
+  return true;
 }
 
 void FluidField::prepare_step(double t_new, double dt) {
@@ -231,11 +278,22 @@ void FluidField::prepare_step(double t_new, double dt) {
         hist_[d] = ((1 + w) * x_n_[d] - w * w / (1 + w) * x_nm1_[d]) / dt;
     }
     kp_.tau_dt = cfg_.stabilization.include_dt ? dt : 0.0;
+    // The grid velocity's history, by the same rule as the velocity's.
+    if (ale()) {
+      if (cfg_.scheme == TimeScheme::theta || first || steps_done_ == 0) {
+        const double th = (cfg_.scheme == TimeScheme::theta && !first) ? cfg_.theta : 1.0;
+        hm_ = dm_n_ * kp_.alpha0 + (1 - th) / th * wm_n_;
+      } else {
+        const double w = dt / dt_prev_;
+        hm_ = ((1 + w) * dm_n_ - w * w / (1 + w) * dm_nm1_) / dt;
+      }
+    }
   }
   x_ = x_n_;
   // Linear extrapolation in time as the Newton predictor of transient steps (saves about one
   // iteration per step); stationary continuation starts from the last solution.
   if (has_hist_ && steps_done_ > 0 && dt_prev_ > 0) x_ += (dt / dt_prev_) * (x_n_ - x_nm1_);
+  if (ale()) move_mesh(dm_n_);  // the step starts on the last mesh (its grid velocity now)
   apply_dirichlet(t_new);
 }
 
@@ -248,11 +306,13 @@ void FluidField::evaluate(Eigen::VectorXd& r, core::SparseMatrix* J) {
   FluidAssembler::State s;
   s.x = &x_;
   s.hist = has_hist_ ? &hist_ : nullptr;
+  s.grid_velocity = ale() ? &grid_velocity_ : nullptr;
   s.time = t_new_;
   s.body = cfg_.body_force.empty() ? nullptr : &cfg_.body_force;
   assembler_->assemble(kp, s, J, &r);
   for (const auto& tr : cfg_.traction)
-    assembler_->add_traction(*cfg_.mesh.find_face_set(tr.boundary), tr.value, t_new_, &r, nullptr);
+    assembler_->add_traction(*current_mesh().find_face_set(tr.boundary), tr.value, t_new_, &r,
+                             nullptr);
   // Compatible continuity equations of an enclosed flow (see the header).
   if (pressure_weights_.size() > 0)
     r -= (assembler_->divergence_integral(x_) / volume_) * pressure_weights_;
@@ -267,11 +327,26 @@ core::SolveReport FluidField::solve_step(const core::InterfaceData& input,
     if (m->cols() > 0 && m->cols() != n_iface)
       throw std::invalid_argument("fluid: interface input has " + std::to_string(m->cols()) +
                                   " columns for " + std::to_string(n_iface) + " interface nodes");
-  if (input.velocities.cols() > 0) {
-    iface_velocity_ = input.velocities;
-    for (const auto& b : iface_dofs_) x_[b.dof] = iface_velocity_(b.component, b.column);
+  if (ale() && input.positions.cols() > 0) {
+    // ALE: the interface nodes to the given positions, the interior by the mesh motion.
+    Eigen::VectorXd d;
+    mesh_motion_->solve(input.positions - surface_.reference, d);
+    std::string why;
+    if (!move_mesh(d, &why)) {
+      rep.failure = "fluid: " + why;
+      return rep;
+    }
   }
   if (input.positions.cols() > 0) surface_.current = input.positions;
+  if (ale() && cfg_.interface_velocity == InterfaceVelocity::mesh) {
+    // u = w on the moving interface, by the fluid's own time scheme.
+    for (Eigen::Index k = 0; k < n_iface; ++k)
+      for (int i = 0; i < cfg_.dim; ++i)
+        iface_velocity_(i, k) = grid_velocity_[dofs_.dof(0, surface_.nodes[k], i)];
+  } else if (input.velocities.cols() > 0) {
+    iface_velocity_ = input.velocities;
+  }
+  set_interface_values();
   if (stokes_pending_) {
     // One linear Stokes solve from the Dirichlet data: a divergence-free start for Newton,
     // once, in the first step (not again in every coupling iteration of that step).
@@ -315,6 +390,11 @@ void FluidField::commit_step() {
   }
   x_nm1_ = x_n_;
   x_n_ = x_;
+  if (ale()) {
+    wm_n_ = has_hist_ ? Eigen::VectorXd(kp_.alpha0 * dm_ - hm_) : Eigen::VectorXd::Zero(dm_.size());
+    dm_nm1_ = dm_n_;
+    dm_n_ = dm_;
+  }
   dt_prev_ = dt_;
   t_n_ = t_new_;
   ++steps_done_;
@@ -326,6 +406,14 @@ void FluidField::reject_step() {
   t_new_ = t_n_;
   // A rejected first step starts again from the Dirichlet data: redo the Stokes guess.
   if (steps_done_ == 0) stokes_pending_ = cfg_.stokes_initial_guess;
+  if (ale()) {
+    has_hist_ = false;
+    move_mesh(dm_n_);
+    surface_.current = surface_.reference;
+    for (Eigen::Index k = 0; k < surface_.num_nodes(); ++k)
+      for (int i = 0; i < cfg_.dim; ++i)
+        surface_.current(i, k) += dm_n_[surface_.nodes[k] * cfg_.dim + i];
+  }
 }
 
 void FluidField::reaction_residual(const std::vector<std::pair<int, int>>& cells,
@@ -334,11 +422,12 @@ void FluidField::reaction_residual(const std::vector<std::pair<int, int>>& cells
   FluidAssembler::State s;
   s.x = &x_;
   s.hist = has_hist_ ? &hist_ : nullptr;
+  s.grid_velocity = ale() ? &grid_velocity_ : nullptr;
   s.time = t_new_;
   s.body = cfg_.body_force.empty() ? nullptr : &cfg_.body_force;
   assembler_->cell_residuals(kp_, s, cells, r_all);
   for (const auto& tr : cfg_.traction)
-    assembler_->add_traction(*cfg_.mesh.find_face_set(tr.boundary), tr.value, t_new_, nullptr,
+    assembler_->add_traction(*current_mesh().find_face_set(tr.boundary), tr.value, t_new_, nullptr,
                              &r_all);
 }
 

@@ -39,14 +39,23 @@
 // Coupling (`interface` in the config): the velocity on the interface face sets' nodes is
 // Dirichlet data, taken from solve_step's input.velocities (one column per surface node;
 // zero until given, kept when an input has none; an explicit dirichlet entry on a shared node
-// wins); input.positions are recorded as the surface's current coordinates (this fixed mesh
-// does not move). solve_step returns output.forces: the consistent nodal forces the fluid
+// wins); input.positions are recorded as the surface's current coordinates (a fixed mesh does
+// not move; an ALE mesh follows them, below). solve_step returns output.forces: the consistent nodal forces the fluid
 // exerts on the interface nodes, the negative momentum residual at their velocity DOFs (with
 // the time term, body force and tractions of the step), whose sum is the force monitor of the
 // same boundary.
 //
 // Monolithic access: the residual and Jacobian over free equations (evaluate()), and the
 // Jacobian split into velocity and pressure blocks A_uu, A_up, A_pu, A_pp (jacobian_blocks()).
+//
+// ALE (`mesh_motion: ale`, fluid/ale/MeshMotion.hpp): solve_step() first moves the interface
+// nodes to the given positions and the interior by the mesh motion, checks every cell (an
+// inverted one fails the step with its location, nothing is assembled on it), and takes the
+// grid velocity w = alpha0 d_m - h_m from the mesh displacement with the same time scheme as
+// the velocity (so w is the discrete time derivative the scheme applies to u: a uniform flow
+// stays uniform on any mesh motion, the discrete geometric conservation of the convective ALE
+// form). The kernels then integrate over the current configuration with the convective
+// velocity u - w; the interface velocity is w there (or the given velocities).
 #include <Eigen/Dense>
 #include <memory>
 
@@ -122,9 +131,20 @@ class FluidField : public core::Field {
   Eigen::Matrix3Xd interface_forces() const;
   const core::NewtonResult& last_newton() const { return last_newton_; }
 
+  // ---- ALE ----
+  bool ale() const { return cfg_.mesh_motion == MeshMotionKind::ale; }
+  // The mesh in the current configuration (the reference mesh on a fixed mesh).
+  const core::Mesh& current_mesh() const { return ale() ? current_mesh_ : cfg_.mesh; }
+  // Node displacement of the mesh, dim per node (d[node * dim + i]).
+  const Eigen::VectorXd& mesh_displacement() const { return dm_; }
+  // Moves the mesh to d (a prescribed motion; the coupling goes through solve_step) and sets
+  // the grid velocity of the prepared step. False, with the reason, when a cell inverts.
+  bool move_mesh(const Eigen::VectorXd& d, std::string* why = nullptr);
+
  private:
   class System;
   FluidConfig cfg_;
+  core::Mesh current_mesh_;  // ALE: the reference mesh moved by dm_ (the assembler's mesh)
   core::DofMap dofs_;
   std::unique_ptr<StaticCondensation> condensation_;  // element.static_condensation
   std::unique_ptr<FluidAssembler> assembler_;
@@ -165,6 +185,12 @@ class FluidField : public core::Field {
   bool stokes_pending_ = false;  // the Stokes initial guess is still to be done (first step)
   int picard_left_ = 0;
   core::NewtonResult last_newton_;
+
+  // ALE: mesh motion, mesh displacement d_m (now, at t_n, t_n-1), grid velocity at t_n, the
+  // history h_m of its time derivative, and the grid velocity over the DOFs (velocity entries).
+  std::unique_ptr<MeshMotion> mesh_motion_;
+  Eigen::VectorXd dm_, dm_n_, dm_nm1_, wm_n_, hm_, grid_velocity_;
+  void set_interface_values();  // x_ at the interface DOFs from iface_velocity_
   std::vector<std::array<double, 3>> forces_;  // per monitor, last committed step
   std::vector<double> point_values_;
   int last_iterations_ = 0;

@@ -61,6 +61,10 @@ void FluidField::write_output(double t) {
     if (f == "velocity") point.push_back({"velocity", cfg_.dim, nodal_velocity()});
     if (f == "pressure") point.push_back({"pressure", 1, nodal_pressure()});
   }
+  // ALE: the mesh displacement (ParaView: Warp By Vector shows the current configuration).
+  if (ale())
+    point.push_back(
+        {"mesh_displacement", cfg_.dim, std::vector<double>(dm_.data(), dm_.data() + dm_.size())});
   writer_->write_step(t, point);
 }
 
@@ -76,6 +80,11 @@ void FluidField::save(core::Checkpoint& cp) const {
         Eigen::Map<const Eigen::VectorXd>(iface_velocity_.data(), iface_velocity_.size());
     cp.vectors["fluid/interface_position"] =
         Eigen::Map<const Eigen::VectorXd>(surface_.current.data(), surface_.current.size());
+  }
+  if (ale()) {
+    cp.vectors["fluid/mesh_displacement_n"] = dm_n_;
+    cp.vectors["fluid/mesh_displacement_nm1"] = dm_nm1_;
+    cp.vectors["fluid/grid_velocity_n"] = wm_n_;
   }
   for (size_t m = 0; m < forces_.size(); ++m)
     for (int i = 0; i < 3; ++i)
@@ -114,6 +123,16 @@ void FluidField::load(const core::Checkpoint& cp) {
     for (int i = 0; i < 3; ++i)
       forces_[m][i] = scalar("fluid/force" + std::to_string(m) + "_" + std::to_string(i));
   x_ = x_n_;
+  if (ale()) {
+    dm_n_ = cp.vector("fluid/mesh_displacement_n");
+    dm_nm1_ = cp.vector("fluid/mesh_displacement_nm1");
+    wm_n_ = cp.vector("fluid/grid_velocity_n");
+    has_hist_ = false;
+    move_mesh(dm_n_);
+    for (Eigen::Index k = 0; k < surface_.num_nodes(); ++k)
+      for (int i = 0; i < cfg_.dim; ++i)
+        surface_.current(i, k) = surface_.reference(i, k) + dm_n_[surface_.nodes[k] * cfg_.dim + i];
+  }
 }
 
 }  // namespace fsci::fluid

@@ -12,7 +12,11 @@
 // Calling order: fill Data (gathered element values), then evaluate(params, tu, tp, data, R, K).
 //
 // Strong momentum residual (force per volume), discrete in time through alpha0 and h:
-//   r_M = rho (alpha0 u - h) + rho (u.grad) u + grad p - mu div(grad u [+ grad u^T]) - b
+//   r_M = rho (alpha0 u - h) + rho (c.grad) u + grad p - mu div(grad u [+ grad u^T]) - b
+// with the convective velocity c = u on a fixed mesh and c = u - w on an ALE mesh moving with
+// the grid velocity w (the ALE convective form; alpha0 u - h is then the time derivative at a
+// fixed grid point and all integrals are over the current configuration, whose coordinates
+// the assembler passes as X).
 // (stationary: alpha0 = 0, h = 0; one-step-theta: alpha0 = 1/(theta dt),
 //  h = u_n/(theta dt) + (1-theta)/theta du_n/dt; BDF2: alpha0 = 3/(2dt), h = (4u_n - u_n-1)/(2dt)).
 // Weak form, per element (v, q test functions; tau from Stabilization.hpp):
@@ -57,6 +61,7 @@ struct NavierStokesElement {
     const double* u = nullptr;     // NV velocity
     const double* p = nullptr;     // NP pressure
     const double* hist = nullptr;  // NV history h of the time derivative (nullptr: zero)
+    const double* w = nullptr;     // NV grid velocity of an ALE mesh (nullptr: fixed mesh)
     const double* body = nullptr;  // body force at the points, D per point (nullptr: zero)
   };
 
@@ -93,7 +98,7 @@ struct NavierStokesElement {
       }
 
       // Values at the point.
-      Vec uq = Vec::Zero(), hq = Vec::Zero(), gp = Vec::Zero();
+      Vec uq = Vec::Zero(), hq = Vec::Zero(), gp = Vec::Zero(), wq = Vec::Zero();
       Mat gu = Mat::Zero();  // gu(i, j) = du_i/dx_j
       double pq = 0;
       for (int a = 0; a < NU; ++a)
@@ -102,6 +107,7 @@ struct NavierStokesElement {
           uq[i] += Nq[a] * ua;
           for (int j = 0; j < D; ++j) gu(i, j) += ua * dN[a][j];
           if (d.hist) hq[i] += Nq[a] * d.hist[a * D + i];
+          if (d.w) wq[i] += Nq[a] * d.w[a * D + i];
         }
       for (int k = 0; k < NP; ++k) {
         pq += Pq[k] * d.p[k];
@@ -136,7 +142,9 @@ struct NavierStokesElement {
         std::fill(lap, lap + NU, 0.0);
       }
 
-      const Vec c = conv ? uq : Vec::Zero();  // convective velocity
+      // Convective velocity: relative to the grid on an ALE mesh (the time derivative is the
+      // one at a fixed grid point, the coordinates X those of the current configuration).
+      const Vec c = conv ? Vec(uq - wq) : Vec::Zero();
       const Tau tau = need_tau ? compute_tau<D>(g.Jinv, scale, kp.tau_convective ? c : Vec::Zero(),
                                                 nu, kp.tau_dt, kp.stab.c_i)
                                : Tau{};

@@ -4,7 +4,8 @@
 set -euo pipefail
 pkgs=(build-essential cmake ninja-build git
       libeigen3-dev libsuitesparse-dev libopenblas0-pthread libcgal-dev libhdf5-dev
-      libyaml-cpp-dev libspdlog-dev libgtest-dev libbenchmark-dev gmsh libgmsh-dev)
+      libyaml-cpp-dev libspdlog-dev libgtest-dev libbenchmark-dev gmsh libgmsh-dev
+      python3-matplotlib)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -11,6 +11,7 @@
 #include "core/mesh/generators/Shapes.hpp"
 #include "core/mesh/generators/SizedGrid.hpp"
 #include "core/mesh/generators/Structured.hpp"
+#include "core/mesh/generators/TurekHron.hpp"
 #include "core/util/MemoryEstimate.hpp"
 
 namespace fsci::core {
@@ -90,9 +91,9 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       n.error("file", "mesh file '" + p.string() + "' is " + std::to_string(mesh.dim) +
                           "D but the scene has dimension " + std::to_string(dim));
   } else {
-    const std::vector<std::string> gens2 = {"rectangle",       "cooks-membrane", "hollow-square",
-                                            "dfg-channel",     "quarter-disk",   "half-disk",
-                                            "graded-rectangle"};
+    const std::vector<std::string> gens2 = {
+        "rectangle", "cooks-membrane",   "hollow-square",      "dfg-channel",    "quarter-disk",
+        "half-disk", "graded-rectangle", "turek-hron-channel", "turek-hron-flag"};
     const std::vector<std::string> gens3 = {"box", "torus", "sphere-octant", "half-cylinder",
                                             "graded-box"};
     const std::string g = n.get_word("generator", dim == 2 ? gens2 : gens3);
@@ -220,6 +221,20 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       check_mesh_fits(n, "cells_around",
                       double(p.cells_around) * p.cells_around_tube * p.cells_radial, 3, p.type);
       mesh = make_torus(p);
+    } else if (g == "turek-hron-channel" || g == "turek-hron-flag") {
+      TurekHronParams p;
+      p.level = n.get_int("level", p.level, Range::closed(0, 6));
+      p.type = parse_cell_type(n, "element", 2, p.type);
+      if (p.type != CellType::quad4 && p.type != CellType::quad9)
+        n.error("element", "the Turek-Hron meshes are made of quad4 or quad9 cells");
+      p.radial_grading = n.get_number("radial_grading", p.radial_grading, Range::positive());
+      if (g == "turek-hron-channel") {
+        p.outflow_coarsening =
+            n.get_number("outflow_coarsening", p.outflow_coarsening, Range::closed(1, 1000));
+        mesh = make_turek_hron_channel(p);
+      } else {
+        mesh = make_turek_hron_flag(p);
+      }
     } else {  // dfg-channel
       DfgChannelParams p;
       p.level = n.get_int("level", p.level, Range::closed(0, 8));

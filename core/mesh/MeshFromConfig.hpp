@@ -15,6 +15,8 @@
 //          element: quad4}                    # also half-disk; 3D sphere-octant, half-cylinder
 //                                             # (+ length, cells_length)
 //   rectangle and box take `refine: k` (every cell count times k)
+//   mesh: {generator: turek-hron-channel, level: 0, element: quad9}   # fluid around the flag
+//   mesh: {generator: turek-hron-flag, level: 0, element: quad9}      # the flag (same level)
 //   mesh: {file: meshes/part.msh}          # relative to the config file
 //   translate: [dx, dy, dz]                  # optional, applied after generation
 //
