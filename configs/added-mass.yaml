@@ -17,13 +17,14 @@
 # iteration (acceleration: none) converges only for heavy walls and diverges - it does not
 # just slow down - once the wall is light; the time step does not help (the mass terms scale
 # alike). Aitken relaxation and IQN-ILS converge for every ratio, with more iterations as the
-# ratio drops.
+# ratio drops; the monolithic algorithm (coupling.algorithm: monolithic) does not care.
 #
 # Expected: `fsci bench coupling configs/added-mass.yaml` and the sweep in
 # tests/coupling/verification/added_mass_test.cpp (table: bench/results/coupling-added-mass.md):
 # with rho_s / rho_f = 1000 every algorithm converges; at 1 the plain iteration stops in the
 # first step with exit code 2 and "coupling diverged ... added-mass effect"; Aitken and
-# IQN-ILS converge down to 0.1.
+# IQN-ILS converge down to 0.1; the monolithic Newton takes 2 iterations per step at 1
+# (tests/coupling/monolithic/monolithic_test.cpp).
 scene: added-mass
 dimension: 2
 time: {end: 0.01, dt: 0.001}

@@ -15,8 +15,8 @@
 # (interface: wet), the fluid its side (interface: flag) and moves its mesh with it
 # (mesh_motion: ale); the `coupling` section says how the two iterate. Both fields are
 # stationary here, so the "time" is one load step and the coupling solves the steady FSI
-# problem: Dirichlet-Neumann with Aitken relaxation (try --set coupling.acceleration=iqn-ils:
-# same answer within the coupling tolerance). The two meshes
+# problem: Dirichlet-Neumann with Aitken relaxation (try --set coupling.acceleration=iqn-ils,
+# or coupling.algorithm=monolithic: same answer within the coupling tolerance). The two meshes
 # come from one generator layout (same `level`), so their interface nodes match.
 #
 # Expected (Turek & Hron 2006, their finest level): ux_A = 2.27e-5 m, uy_A = 8.209e-4 m,
@@ -60,7 +60,7 @@ fields:
       - {boundary: obstacle, reference_velocity: 0.2, reference_length: 0.1}
     output: {fields: [velocity, pressure]}
 coupling:
-  algorithm: dirichlet-neumann      # dirichlet-neumann (monolithic: not in this version yet)
+  algorithm: dirichlet-neumann      # dirichlet-neumann | monolithic
   scheme: serial                    # serial | parallel
   acceleration: aitken              # none | constant | aitken | iqn-ils | iqn-imvj
   relaxation: 0.5                   # the first omega (Aitken adapts it)

@@ -1,8 +1,9 @@
 #pragma once
 // What the time loop of a coupled scene drives: one algorithm that advances the structure and
 // a fluid together through one time step (partitioned: Dirichlet-Neumann, or monolithic).
-// It sees the fields through core::Field and their interface surfaces only; the monolithic
-// mode asks for their blocks through core::MonolithicField.
+// The partitioned algorithms see the fields through core::Field and their interface surfaces
+// only; the monolithic one asks the structure and the ALE fluid for their blocks through the
+// fields' typed access (StructureField, FluidField).
 //
 // Calling order:
 //   initialize(t_start)                   once, after the fields are built (initial interface

@@ -3,7 +3,10 @@
 #include <stdexcept>
 
 #include "coupling/mapping/InterfaceMapping.hpp"
+#include "coupling/monolithic/Monolithic.hpp"
 #include "coupling/partitioned/DirichletNeumann.hpp"
+#include "fluid/FluidField.hpp"
+#include "structure/StructureField.hpp"
 
 namespace fsci::coupling {
 
@@ -16,10 +19,17 @@ std::unique_ptr<CouplingAlgorithm> make_coupling(const CouplingParams& p, core::
   switch (p.algorithm) {
     case CouplingAlgorithmKind::dirichlet_neumann:
       return std::make_unique<DirichletNeumann>(structure, fluid, p, std::move(map), dim);
-    case CouplingAlgorithmKind::monolithic:
-      break;
+    case CouplingAlgorithmKind::monolithic: {
+      // Newton on the fields' own blocks: it needs their typed access.
+      auto* s = dynamic_cast<structure::StructureField*>(&structure);
+      auto* f = dynamic_cast<fluid::FluidField*>(&fluid);
+      if (!s || !f)
+        throw std::invalid_argument(
+            "the monolithic coupling couples the structure field with the body-fitted fluid");
+      return std::make_unique<Monolithic>(*s, *f, p, std::move(map));
+    }
   }
-  throw std::invalid_argument("the monolithic coupling is not available in this build");
+  throw std::logic_error("make_coupling: unknown algorithm");
 }
 
 }  // namespace fsci::coupling

@@ -105,7 +105,8 @@ const std::vector<FieldKind>& field_kinds() {
          },
          [](const std::shared_ptr<void>& p) -> std::optional<core::InterfaceSurface> {
            return structure_surface(*std::static_pointer_cast<structure::StructureConfig>(p));
-         }});
+         },
+         [](const std::shared_ptr<void>&) { return std::string(); }});
     k.push_back({"fluid",
                  [](const core::ConfigNode& n, const core::FieldContext& ctx) {
                    auto c = std::make_shared<FluidChoice>();
@@ -135,6 +136,24 @@ const std::vector<FieldKind>& field_kinds() {
                    if (!c.body_fitted || c.body_fitted->interface.empty()) return std::nullopt;
                    return core::make_interface_surface(
                        c.body_fitted->mesh, c.body_fitted->interface, c.body_fitted->interface);
+                 },
+                 [](const std::shared_ptr<void>& p) -> std::string {
+                   // The coupled Newton takes the fluid's full system on a moving mesh.
+                   const auto& c = *std::static_pointer_cast<FluidChoice>(p);
+                   if (!c.body_fitted)
+                     return "the monolithic algorithm needs the body-fitted ALE fluid, not the "
+                            "XFEM fluid";
+                   const fluid::FluidConfig& fc = *c.body_fitted;
+                   if (fc.mesh_motion != fluid::MeshMotionKind::ale)
+                     return "the monolithic algorithm needs the ALE fluid "
+                            "(fields.fluid.mesh_motion: ale)";
+                   if (fc.static_condensation)
+                     return "the monolithic algorithm needs the fluid's full system "
+                            "(fields.fluid.element.static_condensation: false)";
+                   if (fc.linearization != fluid::Linearization::newton || fc.picard_iterations > 0)
+                     return "the monolithic algorithm needs the fluid's Newton linearization "
+                            "(no Picard iterations)";
+                   return "";
                  }});
     return k;
   }();

@@ -146,9 +146,14 @@ Scene build_scene(const core::Config& config, bool build_fields) {
                              ss->tags.front() + "' to the fluid's '" + fs->tags.front() +
                              "': " + e.what());
     }
-    if (scene.coupling_params->algorithm == CouplingAlgorithmKind::monolithic)
-      c.error("algorithm",
-              "the monolithic algorithm is not in this version yet; use dirichlet-neumann");
+    if (scene.coupling_params->algorithm == CouplingAlgorithmKind::monolithic) {
+      // The coupled Newton takes the fields' own blocks (Monolithic.hpp).
+      for (const auto* side : {s, f})
+        if (side->first->monolithic_refusal) {
+          const std::string why = side->first->monolithic_refusal(side->second);
+          if (!why.empty()) c.error("algorithm", why);
+        }
+    }
   } else if (parsed.size() > 1) {
     root.error("fields", "the scene names " + std::to_string(parsed.size()) +
                              " fields but no 'coupling' section that says how they interact");

@@ -61,6 +61,8 @@ struct FieldKind {
   // The interface surface the parsed section describes (reference configuration, the field's
   // node numbering), or nothing when the section names no interface.
   std::function<std::optional<core::InterfaceSurface>(const std::shared_ptr<void>&)> surface;
+  // Why the parsed section cannot take part in the monolithic coupling ("" when it can).
+  std::function<std::string(const std::shared_ptr<void>&)> monolithic_refusal;
 };
 const std::vector<FieldKind>& field_kinds();
 

@@ -1,5 +1,7 @@
 #include "fluid/FluidAssembler.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "core/fem/Assembler.hpp"
@@ -202,6 +204,105 @@ void FluidAssembler::cell_residuals(const KernelParams& kp, const State& s,
                      for (size_t i = 0; i < gd.size(); ++i) r_all[gd[i]] += Re[i];
                    });
     });
+  }
+}
+
+void FluidAssembler::cell_jacobians(const KernelParams& kp, const State& s,
+                                    const std::vector<std::pair<int, int>>& cells,
+                                    CellBlocks& out) const {
+  for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b) {
+    std::vector<int> list;
+    for (const auto& [cb, c] : cells)
+      if (cb == b) list.push_back(c);
+    if (list.empty()) continue;
+    dispatch(tech_, mesh_.blocks[b].type, [&]<CellType TU, CellType TP>() {
+      loop<TU, TP>(b, kp, s, &list, true,
+                   [&](int, std::span<const int> gd, const double*, const double* Ke) {
+                     double* v = out.append(gd, gd);
+                     std::copy(Ke, Ke + gd.size() * gd.size(), v);
+                   });
+    });
+  }
+}
+
+void FluidAssembler::cell_shape_derivatives(const KernelParams& kp, const State& s,
+                                            double grid_factor, CellBlocks& out) const {
+  for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b)
+    dispatch(tech_, mesh_.blocks[b].type,
+             [&]<CellType TU, CellType TP>() { shape_loop<TU, TP>(b, kp, s, grid_factor, out); });
+}
+
+template <CellType TU, CellType TP>
+void FluidAssembler::shape_loop(int block, const KernelParams& kp, const State& s,
+                                double grid_factor, CellBlocks& out) const {
+  using E = NavierStokesElement<TU, TP>;
+  constexpr int D = E::D;
+  constexpr int C = E::NU * D;
+  const core::CellBlock& blk = mesh_.blocks[block];
+  const BlockTab& tab = tabs_[block];
+  const int nq = tab.u.num_points;
+  std::vector<double> body(s.body ? static_cast<size_t>(nq) * D : 0);
+  double Rp[E::N], Rm[E::N];
+  int gd[E::N], cols[C];
+  double X[E::NU * D], u[E::NV], p[E::NP], h[E::NV], w[E::NV];
+  typename E::Data data;
+  data.X = X;
+  data.u = u;
+  data.p = p;
+  data.hist = s.hist ? h : nullptr;
+  data.w = s.grid_velocity ? w : nullptr;
+  data.body = s.body ? body.data() : nullptr;
+  auto fill_body = [&] {
+    if (!s.body) return;
+    for (int q = 0; q < nq; ++q) {
+      double xq[3] = {0, 0, 0};
+      const double* Nq = tab.u.values(q);
+      for (int a = 0; a < E::NU; ++a)
+        for (int i = 0; i < D; ++i) xq[i] += Nq[a] * X[a * D + i];
+      for (int i = 0; i < D; ++i) body[q * D + i] = (*s.body)[i](xq, s.time);
+    }
+  };
+  auto residual = [&](double* R) {
+    fill_body();
+    std::fill(R, R + E::N, 0.0);
+    E::evaluate(kp, tab.u, tab.p, data, R, nullptr);
+  };
+  for (int c = 0; c < blk.num_cells(); ++c) {
+    auto nodes = blk.cell(c);
+    dofs_.cell_dofs(nodes, TU, gd);
+    for (int a = 0; a < E::NU; ++a)
+      for (int i = 0; i < D; ++i) {
+        X[a * D + i] = mesh_.node(nodes[a])[i];
+        cols[a * D + i] = nodes[a] * D + i;
+      }
+    for (int k = 0; k < E::NV; ++k) u[k] = (*s.x)[gd[k]];
+    for (int k = 0; k < E::NP; ++k) p[k] = (*s.x)[gd[E::NV + k]];
+    if (s.hist)
+      for (int k = 0; k < E::NV; ++k) h[k] = (*s.hist)[gd[k]];
+    if (s.grid_velocity)
+      for (int k = 0; k < E::NV; ++k) w[k] = (*s.grid_velocity)[gd[k]];
+    double size = 0;
+    for (int a = 1; a < E::NU; ++a) {
+      double d2 = 0;
+      for (int i = 0; i < D; ++i) d2 += (X[a * D + i] - X[i]) * (X[a * D + i] - X[i]);
+      size = std::max(size, d2);
+    }
+    const double eps = 1e-6 * std::sqrt(size);
+    double* v = out.append(std::span<const int>(gd, E::N), std::span<const int>(cols, C));
+    // Velocity DOF a * D + i of the element belongs to node a, component i (DofMap's
+    // element order), like the coordinate X[a * D + i].
+    for (int j = 0; j < C; ++j) {
+      const double x0 = X[j], w0 = s.grid_velocity ? w[j] : 0.0;
+      X[j] = x0 + eps;
+      if (s.grid_velocity) w[j] = w0 + grid_factor * eps;
+      residual(Rp);
+      X[j] = x0 - eps;
+      if (s.grid_velocity) w[j] = w0 - grid_factor * eps;
+      residual(Rm);
+      X[j] = x0;
+      if (s.grid_velocity) w[j] = w0;
+      for (int r = 0; r < E::N; ++r) v[r * C + j] = (Rp[r] - Rm[r]) / (2 * eps);
+    }
   }
 }
 

@@ -9,6 +9,7 @@
 //   as.assemble(params, state, &K, &r);                   // free equations only (Newton)
 //   as.add_traction(face_set, h, t, &r, nullptr);         // Neumann data
 //   as.cell_residuals(params, state, cells, r_all);       // all DOFs (reaction forces)
+//   as.cell_jacobians(...), as.cell_shape_derivatives(...) // monolithic coupling
 //
 // Supported cells: stabilized tri3, tri6, quad4, quad9, tet4, tet10, hex8, hex27 (equal order);
 // taylor-hood tri6/tri3, quad9/quad4, tet10/tet4, hex27/hex8.
@@ -23,6 +24,7 @@
 #include "core/fem/ShapeFunctions.hpp"
 #include "core/la/SparseMatrix.hpp"
 #include "core/mesh/Mesh.hpp"
+#include "fluid/CellBlocks.hpp"
 #include "fluid/FluidParams.hpp"
 
 namespace fsci::fluid {
@@ -65,6 +67,18 @@ class FluidAssembler {
   // Integral of every pressure shape function, added into w_all indexed by global DOF.
   void add_pressure_integrals(Eigen::VectorXd& w_all) const;
 
+  // Monolithic coupling (CellBlocks.hpp). The element Jacobians dR_e/dx_e of the listed cells,
+  // rows and columns the cell's global DOFs (all of them, constrained ones included).
+  void cell_jacobians(const KernelParams& kp, const State& s,
+                      const std::vector<std::pair<int, int>>& cells, CellBlocks& out) const;
+  // Shape derivatives of every cell: dR_e / d(node displacement), columns node * D + i, by
+  // central differences of the element kernel (steps 1e-6 x the cell size). Moving a node
+  // moves the current coordinates and, on a moving mesh, the node's grid velocity by
+  // grid_factor times the displacement (w = alpha0 d - h). Traction faces are not
+  // differentiated (their nodes do not move under the mesh motion).
+  void cell_shape_derivatives(const KernelParams& kp, const State& s, double grid_factor,
+                              CellBlocks& out) const;
+
   int quadrature_degree() const { return degree_; }
   // Condense the cell-interior DOFs in assemble() (nullptr: off). Not owned.
   void set_condensation(StaticCondensation* sc) { condensation_ = sc; }
@@ -84,6 +98,9 @@ class FluidAssembler {
   template <core::CellType TU, core::CellType TP, class Sink>
   void loop(int block, const KernelParams& kp, const State& s, const std::vector<int>* cells,
             bool with_matrix, Sink&& sink) const;
+  template <core::CellType TU, core::CellType TP>
+  void shape_loop(int block, const KernelParams& kp, const State& s, double grid_factor,
+                  CellBlocks& out) const;
   template <core::CellType TF, int D>
   void traction_loop(const core::CellBlock& faces, const std::vector<core::Expression>& value,
                      double t, Eigen::VectorXd* r_eq, Eigen::VectorXd* r_all) const;

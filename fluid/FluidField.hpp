@@ -40,13 +40,15 @@
 // Dirichlet data, taken from solve_step's input.velocities (one column per surface node;
 // zero until given, kept when an input has none; an explicit dirichlet entry on a shared node
 // wins); input.positions are recorded as the surface's current coordinates (a fixed mesh does
-// not move; an ALE mesh follows them, below). solve_step returns output.forces: the consistent nodal forces the fluid
-// exerts on the interface nodes, the negative momentum residual at their velocity DOFs (with
-// the time term, body force and tractions of the step), whose sum is the force monitor of the
-// same boundary.
+// not move; an ALE mesh follows them, below). solve_step returns output.forces: the consistent
+// nodal forces the fluid exerts on the interface nodes, the negative momentum residual at their
+// velocity DOFs (with the time term, body force and tractions of the step), whose sum is the
+// force monitor of the same boundary.
 //
-// Monolithic access: the residual and Jacobian over free equations (evaluate()), and the
-// Jacobian split into velocity and pressure blocks A_uu, A_up, A_pu, A_pp (jacobian_blocks()).
+// Monolithic access: the residual and Jacobian over free equations (evaluate()), the Jacobian
+// split into velocity and pressure blocks A_uu, A_up, A_pu, A_pp (jacobian_blocks()), and for
+// the monolithic FSI coupling the interface's element blocks, the shape derivatives and the
+// mesh motion (FluidFieldMonolithic.cpp; coupling/monolithic/Monolithic.hpp).
 //
 // ALE (`mesh_motion: ale`, fluid/ale/MeshMotion.hpp): solve_step() first moves the interface
 // nodes to the given positions and the interior by the mesh motion, checks every cell (an
@@ -63,6 +65,7 @@
 #include "core/field/Field.hpp"
 #include "core/la/SparseMatrix.hpp"
 #include "core/nonlinear/NewtonSolver.hpp"
+#include "fluid/CellBlocks.hpp"
 #include "fluid/FluidConfig.hpp"
 
 namespace fsci::core {
@@ -141,6 +144,31 @@ class FluidField : public core::Field {
   // the grid velocity of the prepared step. False, with the reason, when a cell inverts.
   bool move_mesh(const Eigen::VectorXd& d, std::string* why = nullptr);
 
+  // ---- monolithic access (coupling/monolithic/Monolithic.hpp) ----
+  // The coupled Newton owns the iterate: it moves the mesh (set_mesh_motion), evaluates the
+  // residual and Jacobian over the free equations (evaluate), the residual rows of the
+  // interface (-interface_forces()) and the element blocks below, and applies increments.
+  // Throws std::invalid_argument with the reason when this configuration cannot be coupled so.
+  void check_monolithic() const;
+  int num_equations() const { return dofs_.num_equations(); }
+  // Global DOFs of the interface velocities, entry k * dim + i for interface node k, and
+  // whether each takes the coupling's velocity (0 where a dirichlet entry owns the DOF).
+  std::vector<int> interface_dofs() const;
+  std::vector<char> interface_dofs_coupled() const;
+  const MeshMotion& mesh_motion() const { return *mesh_motion_; }
+  MeshMotion& mesh_motion() { return *mesh_motion_; }
+  // d(grid velocity) / d(mesh displacement) in the prepared step: alpha0 (0 when stationary).
+  double grid_velocity_factor() const { return has_hist_ ? kp_.alpha0 : 0.0; }
+  // Moves the mesh to d (dim per node), sets the interface velocity to the grid velocity there
+  // and the interface surface to its new position; false with the reason when a cell inverts.
+  bool set_mesh_motion(const Eigen::VectorXd& d, std::string* why);
+  // x <- x + scale dx on the free equations.
+  void apply_increment(const Eigen::VectorXd& dx, double scale);
+  // Element Jacobians of the cells next to the interface (their interface rows and columns).
+  void interface_cell_jacobians(CellBlocks& out) const;
+  // Shape derivatives of every cell (FluidAssembler::cell_shape_derivatives).
+  void shape_derivatives(CellBlocks& out) const;
+
  private:
   class System;
   FluidConfig cfg_;
@@ -190,7 +218,8 @@ class FluidField : public core::Field {
   // history h_m of its time derivative, and the grid velocity over the DOFs (velocity entries).
   std::unique_ptr<MeshMotion> mesh_motion_;
   Eigen::VectorXd dm_, dm_n_, dm_nm1_, wm_n_, hm_, grid_velocity_;
-  void set_interface_values();  // x_ at the interface DOFs from iface_velocity_
+  // x_ at the interface DOFs from iface_velocity_.
+  void set_interface_values();
   std::vector<std::array<double, 3>> forces_;  // per monitor, last committed step
   std::vector<double> point_values_;
   int last_iterations_ = 0;

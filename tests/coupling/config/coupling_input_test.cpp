@@ -92,6 +92,15 @@ TEST(CouplingInput, MappingWithoutPartner) {
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
 }
 
+TEST(CouplingInput, MonolithicNeedsTheAleFluid) {
+  const auto dir = scratch_dir("coupling_monolithic_fixed");
+  expect_bad_input(run_app("check '" + kScene +
+                               "' --set coupling.algorithm=monolithic"
+                               " --set fields.fluid.mesh_motion=fixed",
+                           dir),
+                   "needs the ALE fluid (fields.fluid.mesh_motion: ale)");
+}
+
 TEST(CouplingInput, TwoFieldsNeedACouplingSection) {
   const auto dir = scratch_dir("coupling_none");
   std::string text = fsci::test::read_text(kScene);

@@ -1,9 +1,9 @@
 // The added-mass study (configs/added-mass.yaml): the structure density is swept with the
 // fluid's fixed at 1. The plain Dirichlet-Neumann iteration converges for a heavy wall and
 // diverges for a light one - exit code 2, a message naming the added-mass effect and the
-// remedies; Aitken, IQN-ILS and the monolithic algorithm converge for every ratio, Aitken with
-// more iterations as the wall gets lighter (Causin, Gerbeau & Nobile 2005; Foerster, Wall &
-// Ramm 2007). The full sweep with every algorithm is `fsci bench coupling configs/added-mass.yaml
+// remedies; Aitken and IQN-ILS converge for every ratio, Aitken with more iterations as the wall
+// gets lighter (Causin, Gerbeau & Nobile 2005; Foerster, Wall & Ramm 2007); the monolithic
+// algorithm at ratio 1: tests/coupling/monolithic/monolithic_test.cpp. The full sweep with every algorithm is `fsci bench coupling configs/added-mass.yaml
 // --sweep fields.structure.bodies[0].material.density=1000,100,10,1,0.1`
 // (bench/results/coupling-added-mass.md).
 #include <gtest/gtest.h>

@@ -1,0 +1,100 @@
+// The monolithic coupling (coupling/monolithic/Monolithic.hpp) on the shipped scenes: Turek-Hron
+// FSI1 within 2 % of Turek & Hron (2006) and at the partitioned (Dirichlet-Neumann + IQN-ILS)
+// state within the coupling tolerance, the coupled Newton converging quadratically (with shape
+// derivatives; without them: monolithic_long.cpp); on the added-mass scene at density ratio 1,
+// where the plain partitioned iteration diverges, it converges in a few Newton iterations per
+// step to the partitioned state.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/io/CsvMonitor.hpp"
+#include "support/RunApp.hpp"
+
+using fsci::test::run_app;
+using fsci::test::scratch_dir;
+
+namespace {
+
+// Turek & Hron (2006), FSI1, finest level (their table; tip displacement in m, forces in N/m).
+constexpr double kUxA = 0.0227e-3, kUyA = 0.8209e-3, kDrag = 14.295, kLift = 0.7638;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string err;
+  fsci::core::CsvTable monitor, residuals;
+};
+
+Outcome run(const std::string& scene, const std::string& name, const std::string& args) {
+  const auto dir = scratch_dir("monolithic_" + name);
+  const auto r = run_app("run '" + std::string(FSCI_SOURCE_DIR) + "/configs/" + scene +
+                             "' -q -o out --set output.fields=false " + args,
+                         dir);
+  Outcome out;
+  out.exit_code = r.exit_code;
+  out.err = r.err;
+  if (r.exit_code == 0) {
+    out.monitor = fsci::core::read_csv((dir / "out" / "monitor.csv").string());
+    out.residuals = fsci::core::read_csv((dir / "out" / "coupling.csv").string());
+  }
+  return out;
+}
+
+double last(const fsci::core::CsvTable& t, const std::string& column) {
+  return t.rows.back()[t.column(column)];
+}
+
+// The relative residuals of step 1, iteration by iteration.
+std::vector<double> first_step_residuals(const fsci::core::CsvTable& t) {
+  std::vector<double> r;
+  for (const auto& row : t.rows)
+    if (row[t.column("step")] == 1) r.push_back(row[t.column("residual")]);
+  return r;
+}
+
+}  // namespace
+
+TEST(Monolithic, TurekHronFsi1QuadraticAndAtThePartitionedState) {
+  const Outcome mono = run("turek-hron-fsi1.yaml", "fsi1", "--set coupling.algorithm=monolithic");
+  ASSERT_EQ(mono.exit_code, 0) << mono.err;
+  const Outcome dn = run("turek-hron-fsi1.yaml", "fsi1_dn", "--set coupling.acceleration=iqn-ils");
+  ASSERT_EQ(dn.exit_code, 0) << dn.err;
+  const double ux = last(mono.monitor, "ux_A"), uy = last(mono.monitor, "uy_A");
+  const double drag = last(mono.monitor, "drag"), lift = last(mono.monitor, "lift");
+  EXPECT_NEAR(ux, kUxA, 0.02 * kUxA);
+  EXPECT_NEAR(uy, kUyA, 0.02 * kUyA);
+  EXPECT_NEAR(drag, kDrag, 0.02 * kDrag);
+  EXPECT_NEAR(lift, kLift, 0.02 * kLift);
+  // The partitioned run stops at a relative interface residual of 1e-6.
+  EXPECT_NEAR(uy, last(dn.monitor, "uy_A"), 1e-5 * kUyA);
+  EXPECT_NEAR(ux, last(dn.monitor, "ux_A"), 1e-4 * kUxA);
+  EXPECT_NEAR(drag, last(dn.monitor, "drag"), 1e-5 * kDrag);
+  EXPECT_NEAR(lift, last(dn.monitor, "lift"), 1e-4 * kLift);
+  // Quadratic: once the residual is below 1e-2 each iteration squares it (up to a constant).
+  const auto r = first_step_residuals(mono.residuals);
+  ASSERT_GE(r.size(), 3u);
+  int squared = 0;
+  for (size_t k = 1; k < r.size(); ++k)
+    if (r[k - 1] < 1e-2 && r[k - 1] > 1e-12) {
+      EXPECT_LT(r[k], 10 * r[k - 1] * r[k - 1]) << "iteration " << k;
+      ++squared;
+    }
+  EXPECT_GE(squared, 1);
+  EXPECT_LE(last(mono.monitor, "coupling_iterations"), 8);
+}
+
+TEST(Monolithic, AddedMassLightWall) {
+  const std::string common = "--steps 3 --set fields.structure.bodies[0].material.density=1 ";
+  const Outcome mono =
+      run("added-mass.yaml", "added_mass", common + "--set coupling.algorithm=monolithic");
+  ASSERT_EQ(mono.exit_code, 0) << mono.err;
+  const Outcome dn =
+      run("added-mass.yaml", "added_mass_dn", common + "--set coupling.acceleration=iqn-ils");
+  ASSERT_EQ(dn.exit_code, 0) << dn.err;
+  for (double it : mono.monitor.values("coupling_iterations")) EXPECT_LE(it, 5);
+  const double u = last(mono.monitor, "uy_mid");
+  EXPECT_NE(u, 0.0);
+  EXPECT_NEAR(u, last(dn.monitor, "uy_mid"), 1e-4 * std::abs(u));
+  EXPECT_NEAR(last(mono.monitor, "p_mid"), last(dn.monitor, "p_mid"),
+              1e-4 * std::abs(last(dn.monitor, "p_mid")));
+}
