@@ -6,3 +6,7 @@ target_include_directories(fsci PRIVATE ${PROJECT_SOURCE_DIR})
 fsci_warnings(fsci)
 # The bench drivers call the plot scripts of the source tree (scripts/).
 target_compile_definitions(fsci PRIVATE FSCI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The version and commit reach `fsci version` through main.cpp alone: a new commit (every
+# reconfigure) then recompiles one file instead of every target that links fsci_core.
+set_source_files_properties(main.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "FSCI_VERSION=\"${PROJECT_VERSION}\";FSCI_GIT_HASH=\"${FSCI_GIT_HASH}\"")
