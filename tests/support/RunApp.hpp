@@ -4,9 +4,9 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "support/TestFiles.hpp"
 
 namespace fsci::test {
 
@@ -14,26 +14,6 @@ struct AppResult {
   int exit_code = -1;
   std::string out, err;
 };
-
-inline std::string read_text(const std::filesystem::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-inline void write_text(const std::filesystem::path& p, const std::string& text) {
-  std::filesystem::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-}
-
-// A fresh scratch folder under the build tree for one test.
-inline std::filesystem::path scratch_dir(const std::string& name) {
-  std::filesystem::path d = std::filesystem::path(FSCI_TEST_TMP) / name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
 
 // `args` is appended to the fsci command line as is (quote paths yourself if needed).
 inline AppResult run_app(const std::string& args, const std::filesystem::path& workdir) {

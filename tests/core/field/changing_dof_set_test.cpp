@@ -32,6 +32,8 @@
 #include "core/la/LinearSolver.hpp"
 #include "core/mesh/generators/Structured.hpp"
 
+#include "support/TestFiles.hpp"
+
 namespace fsci::core {
 namespace {
 
@@ -240,17 +242,7 @@ void run_steps(GrowingStrip& f, int from, int to) {
 }
 
 std::string fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(FSCI_TEST_TMP) / "field" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return test::scratch_dir("field/" + name).string();
 }
 
 // The values of attribute `key` of every XML element named `tag`, in order.
@@ -344,7 +336,7 @@ TEST(ChangingDofSet, GrowAndShrinkWithOutputAndRestart) {
   // The output: 9 steps on 7 grids (the initial one and six changes), each step on its own.
   EXPECT_EQ(a.writer().num_steps(), 9);
   EXPECT_EQ(a.writer().num_meshes(), 7);
-  const std::string xml = slurp(dir_a + "/strip.xdmf");
+  const std::string xml = test::read_text(dir_a + "/strip.xdmf");
   const std::vector<std::string> cells = attribute_values(xml, "Topology", "NumberOfElements");
   EXPECT_EQ(cells, (std::vector<std::string>{"2", "6", "10", "14", "14", "14", "10", "6", "2"}));
   {
@@ -393,7 +385,7 @@ TEST(ChangingDofSet, GrowAndShrinkWithOutputAndRestart) {
   run_steps(c, 5, 8);
   ASSERT_EQ(c.state().size(), a.state().size());
   EXPECT_EQ(c.state(), a.state()) << "bitwise";
-  EXPECT_EQ(slurp(dir_b + "/strip.xdmf"), xml);
+  EXPECT_EQ(test::read_text(dir_b + "/strip.xdmf"), xml);
   Hdf5File ha(dir_a + "/strip.h5", Hdf5File::Mode::read),
       hb(dir_b + "/strip.h5", Hdf5File::Mode::read);
   EXPECT_EQ(hb.list("/"), ha.list("/"));

@@ -13,6 +13,8 @@
 #include "core/io/Checkpoint.hpp"
 #include "core/io/Hdf5File.hpp"
 
+#include "support/TestFiles.hpp"
+
 namespace fsci::core {
 namespace {
 
@@ -20,17 +22,7 @@ using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
 std::string fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(FSCI_TEST_TMP) / "io" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return test::scratch_dir("io/" + name).string();
 }
 
 bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
@@ -97,7 +89,7 @@ TEST(Checkpoint, StaleTemporaryDoesNotBreakReadingOrWriting) {
   Checkpoint a = sample();
   a.write(path);
   // A run killed half-way through the next write leaves a partial temporary behind.
-  const std::string good = slurp(path);
+  const std::string good = test::read_text(path);
   std::ofstream(path + ".tmp", std::ios::binary) << good.substr(0, good.size() / 3);
   EXPECT_EQ(Checkpoint::read(path).step, 1234);
   // The next write goes through the stale temporary.
@@ -136,7 +128,7 @@ TEST(Checkpoint, UnreadableFilesGiveAClearError) {
   const std::string dir = fresh_dir("ckpt_garbage");
   const std::string good = dir + "/good.h5";
   sample().write(good);
-  const std::string bytes = slurp(good);
+  const std::string bytes = test::read_text(good);
 
   std::ofstream(dir + "/truncated.h5", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   std::string garbage(4096, '\0');

@@ -12,6 +12,8 @@
 #include "core/config/InputError.hpp"
 #include "core/io/CsvMonitor.hpp"
 
+#include "support/TestFiles.hpp"
+
 namespace fsci::core {
 namespace {
 
@@ -19,17 +21,7 @@ using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
 std::string fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(FSCI_TEST_TMP) / "io" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return test::scratch_dir("io/" + name).string();
 }
 
 TEST(CsvMonitor, HeaderRowsAndExactValues) {
@@ -41,7 +33,7 @@ TEST(CsvMonitor, HeaderRowsAndExactValues) {
     m.write_row(0, 0.0, {{"c_d", third}, {"c_l", tiny}, {"iterations", 3}});
     m.write_row(1, 0.1, {{"c_l", big}});  // c_d and iterations left empty
     // Flushed per row: the file is complete while the monitor is still open.
-    EXPECT_EQ(slurp(path),
+    EXPECT_EQ(test::read_text(path),
               "step,time,c_d,c_l,iterations\n"
               "0,0,0.33333333333333331,4.9406564584124654e-324,3\n"
               "1,0.10000000000000001,,-2.5000000000000001e+300,\n");
@@ -89,7 +81,7 @@ TEST(CsvMonitor, ResumeDropsLaterRowsAndAppends) {
   const CsvTable t = read_csv(path);
   EXPECT_EQ(t.values("step"), (std::vector<double>{0, 1, 2, 3, 4, 5}));
   EXPECT_EQ(t.values("u"), (std::vector<double>{0, 10, 20, 30, -4, -5}));
-  EXPECT_EQ(slurp(path).rfind("step,time,u\n", 0), 0u);
+  EXPECT_EQ(test::read_text(path).rfind("step,time,u\n", 0), 0u);
   EXPECT_FALSE(fs::exists(path + ".tmp"));
 }
 
@@ -113,7 +105,7 @@ TEST(CsvMonitor, ResumeWithoutFileStartsFresh) {
     CsvMonitor m(path, {"u"}, 10);
     m.write_row(11, 1.1, {{"u", 1.0}});
   }
-  EXPECT_EQ(slurp(path), "step,time,u\n11,1.1000000000000001,1\n");
+  EXPECT_EQ(test::read_text(path), "step,time,u\n11,1.1000000000000001,1\n");
 }
 
 TEST(CsvMonitor, ResumeWithChangedColumnsIsRefused) {

@@ -12,6 +12,8 @@
 
 #include "core/io/Hdf5File.hpp"
 
+#include "support/TestFiles.hpp"
+
 namespace fsci::core {
 namespace {
 
@@ -19,10 +21,7 @@ using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
 std::string fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(FSCI_TEST_TMP) / "io" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
+  return test::scratch_dir("io/" + name).string();
 }
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {

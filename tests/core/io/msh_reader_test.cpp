@@ -16,6 +16,8 @@
 #include "core/config/InputError.hpp"
 #include "core/io/MshReader.hpp"
 
+#include "support/TestFiles.hpp"
+
 #ifdef FSCI_HAVE_GMSH
 #include <gmsh.h>
 #endif
@@ -27,10 +29,7 @@ using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
 std::string fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(FSCI_TEST_TMP) / "io" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
+  return test::scratch_dir("io/" + name).string();
 }
 
 std::string write_file(const std::string& path, const std::string& text) {

@@ -17,6 +17,8 @@
 #include "core/io/Hdf5File.hpp"
 #include "core/io/XdmfWriter.hpp"
 
+#include "support/TestFiles.hpp"
+
 namespace fsci::core {
 namespace {
 
@@ -24,17 +26,7 @@ using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
 std::string fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(FSCI_TEST_TMP) / "io" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return test::scratch_dir("io/" + name).string();
 }
 
 // ---- a minimal XML reader for what XdmfWriter writes; throws on malformed input -------------
@@ -325,9 +317,12 @@ TEST(XdmfWriter, Tri6SeriesIsValidAndRoundTrips) {
     for (double t : times) {
       w.write_step(t, {disp(t), pressure(t)}, {stress(t)});
       // Valid after every step: the XML already lists the step.
-      EXPECT_EQ(
-          XmlParser(slurp(w.xdmf_path())).parse().children.at(0).children.at(0).children.size(),
-          static_cast<size_t>(w.num_steps()));
+      EXPECT_EQ(XmlParser(test::read_text(w.xdmf_path()))
+                    .parse()
+                    .children.at(0)
+                    .children.at(0)
+                    .children.size(),
+                static_cast<size_t>(w.num_steps()));
     }
     EXPECT_EQ(w.num_steps(), 3);
     EXPECT_EQ(w.xdmf_path(), dir + "/fluid.xdmf");
@@ -341,7 +336,7 @@ TEST(XdmfWriter, Tri6SeriesIsValidAndRoundTrips) {
   ASSERT_TRUE(fs::exists(dir + "/fluid.h5"));
   EXPECT_FALSE(fs::exists(dir + "/fluid.xdmf.tmp"));
 
-  const Xml root = XmlParser(slurp(dir + "/fluid.xdmf")).parse();
+  const Xml root = XmlParser(test::read_text(dir + "/fluid.xdmf")).parse();
   EXPECT_EQ(root.name, "Xdmf");
   EXPECT_EQ(root.attrs.at("Version"), "3.0");
   const Xml& series = root.children.at(0).children.at(0);
@@ -423,7 +418,7 @@ TEST(XdmfWriter, Hex27MeshInVtkOrderAndTensorData) {
     XdmfWriter w(dir, "solid", m);
     w.write_step(1.5, {u}, {sigma});
   }
-  const Xml root = XmlParser(slurp(dir + "/solid.xdmf")).parse();
+  const Xml root = XmlParser(test::read_text(dir + "/solid.xdmf")).parse();
   const Xml& g = root.children.at(0).children.at(0).children.at(0);
   EXPECT_EQ(g.all("Topology").at(0)->attrs.at("TopologyType"), "Hexahedron_27");
   EXPECT_EQ(g.all("Topology").at(0)->attrs.at("NodesPerElement"), "27");
@@ -468,7 +463,7 @@ TEST(XdmfWriter, MixedBlocksGiveMixedTopology) {
     XdmfWriter w(dir, "mixed", m);
     w.write_step(0.0, {}, {OutputField{"block", 1, {0, 1, 1}}});
   }
-  const Xml root = XmlParser(slurp(dir + "/mixed.xdmf")).parse();
+  const Xml root = XmlParser(test::read_text(dir + "/mixed.xdmf")).parse();
   const Xml& topo = *root.children.at(0).children.at(0).children.at(0).all("Topology").at(0);
   EXPECT_EQ(topo.attrs.at("TopologyType"), "Mixed");
   EXPECT_EQ(topo.attrs.at("NumberOfElements"), "3");
@@ -495,7 +490,7 @@ TEST(XdmfWriter, ResumeKeepsEarlierStepsAndDropsLaterOnes) {
     XdmfWriter w(dir, "fluid", m, /*resume_until_time=*/0.2);
     EXPECT_EQ(w.num_steps(), 2);
     {
-      const Xml root = XmlParser(slurp(w.xdmf_path())).parse();
+      const Xml root = XmlParser(test::read_text(w.xdmf_path())).parse();
       const auto grids = root.children.at(0).children.at(0).all("Grid");
       ASSERT_EQ(grids.size(), 2u);
       // The kept steps keep their fields, in their order.
@@ -516,7 +511,7 @@ TEST(XdmfWriter, ResumeKeepsEarlierStepsAndDropsLaterOnes) {
     EXPECT_EQ(h5.read_attribute_double("/step_000002", "time"), 0.25);
     EXPECT_FALSE(h5.exists("/step_000003"));
   }
-  const Xml root = XmlParser(slurp(dir + "/fluid.xdmf")).parse();
+  const Xml root = XmlParser(test::read_text(dir + "/fluid.xdmf")).parse();
   const auto grids = root.children.at(0).children.at(0).all("Grid");
   ASSERT_EQ(grids.size(), 3u);
   EXPECT_EQ(grids[2]->all("Time").at(0)->attrs.at("Value"), "0.25");
@@ -540,7 +535,7 @@ TEST(XdmfWriter, ResumeFromADamagedFileStartsANewSeries) {
     XdmfWriter w(dir, "fluid", m);
     w.write_step(0.5, {});
   }
-  const std::string good = slurp(dir + "/fluid.h5");
+  const std::string good = test::read_text(dir + "/fluid.h5");
   std::ofstream(dir + "/fluid.h5", std::ios::binary) << good.substr(0, good.size() / 2);
   {
     XdmfWriter w(dir, "fluid", m, 1.0);
@@ -589,7 +584,7 @@ TEST(XdmfWriter, SetMeshStartsANewGrid) {
     EXPECT_EQ(w.num_meshes(), 3);
   }
   {
-    const Xml root = XmlParser(slurp(dir + "/fluid.xdmf")).parse();
+    const Xml root = XmlParser(test::read_text(dir + "/fluid.xdmf")).parse();
     int items = 0;
     check_data_items(root, dir, "fluid.h5", &items);
     EXPECT_EQ(items, 4 * 3);
@@ -617,7 +612,8 @@ TEST(XdmfWriter, SetMeshStartsANewGrid) {
                                                     "step_000001", "step_000002", "step_000003"}));
   EXPECT_EQ(h5.read_attribute_int("/step_000003", "mesh"), 1);
   int items = 0;
-  check_data_items(XmlParser(slurp(dir + "/fluid.xdmf")).parse(), dir, "fluid.h5", &items);
+  check_data_items(XmlParser(test::read_text(dir + "/fluid.xdmf")).parse(), dir, "fluid.h5",
+                   &items);
   EXPECT_EQ(items, 4 * 3);
 }
 
