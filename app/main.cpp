@@ -2,16 +2,19 @@
 //
 //   fsci run SCENE.yaml [--output DIR] [--set key=value]... [--restart] [--quiet|--verbose]
 //   fsci check SCENE.yaml [--set key=value]...
+//   fsci bench accuracy SCENE.yaml --vary KEY=v1,v2,... [--reference COL=V] [--target COL=TOL]
 //   fsci bench coupling SCENE.yaml [--steps N] [--sweep KEY=v1,v2,...] [--out DIR]
 //   fsci version
 //   fsci help [COMMAND]         (or --help after any command)
 //
 // Exit codes: 0 success, 1 bad input (config, mesh, options), 2 the run failed.
+#include <algorithm>
 #include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "app/bench/AccuracyBench.hpp"
 #include "app/bench/CouplingBench.hpp"
 #include "core/util/Allocator.hpp"
 #include "coupling/Simulation.hpp"
@@ -59,6 +62,14 @@ constexpr const char* kCheckHelp =
     "(checking tags and inverted cells); runs nothing. Exit 0 when the scene is valid, 1 with\n"
     "a message naming file:line:column otherwise.\n";
 
+constexpr const char* kBenchHelp =
+    "usage: fsci bench accuracy SCENE.yaml --vary KEY=V1,V2,... [options]\n"
+    "       fsci bench coupling SCENE.yaml [options]\n"
+    "\n"
+    "Studies of one scene, every run a child process of fsci (a failing run is a row with its\n"
+    "reason): 'accuracy' measures error against cost over any config choices, 'coupling'\n"
+    "compares the coupling algorithms. fsci bench accuracy --help, fsci bench coupling --help.\n";
+
 int bad_usage(const std::string& msg, const char* help) {
   std::cerr << "error: " << msg << "\n\n" << help;
   return 1;
@@ -79,8 +90,10 @@ int main(int argc, char** argv) {
       std::cout << kRunHelp;
     else if (args.size() > 1 && args[1] == "check")
       std::cout << kCheckHelp;
+    else if (args.size() > 2 && args[1] == "bench" && args[2] == "accuracy")
+      std::cout << fsci::app::kBenchAccuracyHelp;
     else if (args.size() > 1 && args[1] == "bench")
-      std::cout << fsci::app::kBenchCouplingHelp;
+      std::cout << kBenchHelp << "\n" << fsci::app::kBenchCouplingHelp;
     else
       std::cout << kUsage;
     return 0;
@@ -90,13 +103,15 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (cmd == "bench") {
-    if (args.size() > 1 && args[1] == "coupling")
-      return fsci::app::bench_coupling(std::vector<std::string>(args.begin() + 2, args.end()));
+    const std::vector<std::string> rest(args.begin() + std::min<size_t>(2, args.size()),
+                                        args.end());
+    if (args.size() > 1 && args[1] == "accuracy") return fsci::app::bench_accuracy(rest);
+    if (args.size() > 1 && args[1] == "coupling") return fsci::app::bench_coupling(rest);
     if (args.size() > 1 && (args[1] == "-h" || args[1] == "--help")) {
-      std::cout << fsci::app::kBenchCouplingHelp;
+      std::cout << kBenchHelp;
       return 0;
     }
-    return bad_usage("'fsci bench' needs a study: coupling", fsci::app::kBenchCouplingHelp);
+    return bad_usage("'fsci bench' needs a study: accuracy or coupling", kBenchHelp);
   }
   if (cmd != "run" && cmd != "check") return bad_usage("unknown command '" + cmd + "'", kUsage);
 

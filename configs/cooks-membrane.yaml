@@ -47,3 +47,10 @@ solver:
   structure:
     newton: {max_iterations: 20, residual_tolerance: 1.0e-10, relative_tolerance: 1.0e-12}
 output: {every: 1}
+# The converged tip displacement (deal.II code gallery, Pelteret & McBride 2016, README table
+# since 2021: Q2 at 32 and 64 elements per edge, 14.74 mm; Abaqus CPE4H on 36,864 cells gives
+# 14.73 mm). Four digits: errors below ~3e-4 are below the reference's own rounding.
+reference:
+  source: "deal.II code gallery, Pelteret & McBride 2016"
+  values:
+    uy_tip: 14.74

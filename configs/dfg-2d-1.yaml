@@ -51,3 +51,12 @@ fields:
 solver:
   linear: {type: umfpack}
   newton: {max_iterations: 15, residual_tolerance: 1.0e-11, relative_tolerance: 1.0e-10}
+# The benchmark values the monitor columns converge to (printed against the result by
+# `fsci run`; the reference of `fsci bench accuracy`, README "Accuracy studies"). The same
+# digits are used by DuMux and FEATool, which cite John & Matthies 2001 and Nabh 1998; FEATool
+# gives c_l = 0.010618937712 (the two differ by 1e-6 relative).
+reference:
+  source: "DFG 2D-1, John & Matthies 2001 / Nabh 1998"
+  values:
+    c_d: 5.57953523384
+    c_l: 0.010618948146

@@ -158,6 +158,7 @@ Scene build_scene(const core::Config& config, bool build_fields) {
     root.error("fields", "the scene names " + std::to_string(parsed.size()) +
                              " fields but no 'coupling' section that says how they interact");
   }
+  scene.reference = parse_reference(root);
   // Before any work: every key in the file must have been asked for.
   config.check_unknown_keys();
 
@@ -188,6 +189,7 @@ Scene build_scene(const core::Config& config, bool build_fields) {
       }
       scene.coupling = make_coupling(*scene.coupling_params, *structure, *fluid, scene.dimension);
     }
+    if (scene.reference) check_reference_columns(root, *scene.reference, monitor_columns(scene));
   }
   scene.summary =
       fmt::format("scene '{}', {}D, t in [{:.6g}, {:.6g}], dt = {:.6g}, fields:", scene.name,
@@ -208,6 +210,17 @@ Scene build_scene(const core::Config& config, bool build_fields) {
                           ? " of " + core::format_bytes(scene.available_memory) + " available"
                           : "");
   return scene;
+}
+
+std::vector<std::string> monitor_columns(const Scene& scene) {
+  std::vector<std::string> columns = {"iterations"};
+  if (scene.coupling)
+    for (auto& c : scene.coupling->monitor_columns()) columns.push_back(c);
+  for (auto& f : scene.fields)
+    for (auto& c : f->monitor_columns()) columns.push_back(c);
+  columns.push_back("dofs");
+  columns.push_back("wall_time");
+  return columns;
 }
 
 }  // namespace fsci::coupling

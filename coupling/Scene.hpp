@@ -17,6 +17,7 @@
 #include "core/util/MemoryEstimate.hpp"
 #include "coupling/CouplingAlgorithm.hpp"
 #include "coupling/CouplingParams.hpp"
+#include "coupling/SceneReference.hpp"
 
 namespace fsci::coupling {
 
@@ -36,9 +37,10 @@ struct Scene {
   // Present when the config has a `coupling` section (built after the fields).
   std::optional<CouplingParams> coupling_params;
   std::unique_ptr<CouplingAlgorithm> coupling;
-  std::string summary;          // one paragraph for `fsci check` and run.log
-  core::MemoryEstimate memory;  // of all fields, before they are built
-  double available_memory = 0;  // bytes (0: unknown)
+  std::optional<SceneReference> reference;  // the config's `reference:` block
+  std::string summary;                      // one paragraph for `fsci check` and run.log
+  core::MemoryEstimate memory;              // of all fields, before they are built
+  double available_memory = 0;              // bytes (0: unknown)
 };
 
 // Parses and validates everything (throws core::InputError), including the coupling: both
@@ -46,7 +48,13 @@ struct Scene {
 // the fields will need and rejects a scene that does not fit in the available memory (an
 // InputError at `fields` with the estimate and a remedy); then, if `build_fields`, builds the
 // fields and the coupling algorithm (`fsci check` stops after validation).
+// A `reference:` block is parsed with the rest; its columns are checked against the monitor
+// columns once the fields are built.
 Scene build_scene(const core::Config& config, bool build_fields = true);
+
+// The columns of monitor.csv after step and time: iterations, the coupling's and the fields'
+// columns, dofs (the fields' unknowns, prescribed ones included), wall_time. Needs the fields.
+std::vector<std::string> monitor_columns(const Scene& scene);
 
 // The registry of field kinds: a parse phase (all InputErrors) and a build phase per kind.
 // Fields register in FieldRegistry.cpp; the scene builder builds only those the config names.

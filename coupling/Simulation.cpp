@@ -93,7 +93,12 @@ class SceneStepper : public core::TimeStepper {
             step, t_new,
             {{"iteration", static_cast<double>(k + 1)}, {"residual", rep.residuals[k]}});
     }
-    for (auto& f : scene_.fields) f->monitor(row);
+    double dofs = 0;
+    for (auto& f : scene_.fields) {
+      f->monitor(row);
+      dofs += f->num_dofs();
+    }
+    row["dofs"] = dofs;
     row["wall_time"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start_).count();
     monitor_.write_row(step, t_new, row);
@@ -128,10 +133,22 @@ class SceneStepper : public core::TimeStepper {
   std::string last_row_summary(const std::vector<std::string>& columns) const {
     std::string s;
     for (const auto& c : columns) {
-      if (c == "iterations" || c == "wall_time") continue;
+      if (c == "iterations" || c == "wall_time" || c == "dofs") continue;
       auto it = last_row_.find(c);
       if (it == last_row_.end()) continue;
       s += (s.empty() ? "" : ", ") + c + " = " + fmt::format("{:.10g}", it->second);
+    }
+    return s;
+  }
+
+  // The last step against the config's reference values: "c_d -1.5e-05 (of 5.57953523384)".
+  std::string reference_summary(const SceneReference& ref) const {
+    std::string s;
+    for (const auto& v : ref.values) {
+      auto it = last_row_.find(v.column);
+      if (it == last_row_.end()) continue;
+      s += fmt::format("{}{} {:+.2e} (of {:.12g})", s.empty() ? "" : ", ", v.column,
+                       reference_error(it->second, v.value), v.value);
     }
     return s;
   }
@@ -297,12 +314,7 @@ int run_simulation(const RunOptions& opt) {
 
   try {
     config.write_resolved((out / "config.yaml").string());
-    std::vector<std::string> columns = {"iterations"};
-    if (scene.coupling)
-      for (auto& c : scene.coupling->monitor_columns()) columns.push_back(c);
-    for (auto& f : scene.fields)
-      for (auto& c : f->monitor_columns()) columns.push_back(c);
-    columns.push_back("wall_time");
+    const std::vector<std::string> columns = monitor_columns(scene);
 
     int steps_done = 0;
     double t0 = scene.time.start, dt_start = 0.0;
@@ -350,6 +362,10 @@ int run_simulation(const RunOptions& opt) {
     if (const std::string m = stepper.last_row_summary(columns); !m.empty())
       core::log_result(
           fmt::format("last step: {} (all steps: {})", m, (out / "monitor.csv").string()));
+    if (scene.reference)
+      if (const std::string r = stepper.reference_summary(*scene.reference); !r.empty())
+        core::log_result(
+            fmt::format("error against the reference ({}): {}", scene.reference->source, r));
   } catch (const core::InputError& e) {
     log->error("{}", e.what());
     core::flush_logs();

@@ -106,7 +106,7 @@ class FluidField : public core::Field {
   const FluidConfig& config() const { return cfg_; }
   const core::Mesh& mesh() const { return cfg_.mesh; }
   const core::DofMap& dofs() const { return dofs_; }
-  int num_dofs() const { return dofs_.num_dofs(); }
+  int num_dofs() const override { return dofs_.num_dofs(); }
   const Eigen::VectorXd& state() const { return x_; }  // all DOFs, current iterate
   void set_state(const Eigen::VectorXd& x) { x_ = x; }
   double time() const { return t_new_; }

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -49,7 +50,15 @@ std::string failure_reason(const fs::path& dir) {
   return nl == std::string::npos ? err : err.substr(nl + 1);
 }
 
-int spawn_and_wait(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
+// The child's exit code (128 + signal when killed, -1 when it could not start) and its peak
+// resident set in MB.
+struct ChildExit {
+  int code = -1;
+  double peak_mb = 0;
+};
+
+ChildExit spawn_and_wait(const std::vector<std::string>& args, const fs::path& out,
+                         const fs::path& err) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -60,42 +69,52 @@ int spawn_and_wait(const std::vector<std::string>& args, const fs::path& out, co
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return -1;
+  ChildExit e;
+  if (rc != 0) return e;
   int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status)
-                           : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  rusage ru{};
+  if (wait4(pid, &status, 0, &ru) < 0) return e;
+  e.code =
+      WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  e.peak_mb = static_cast<double>(ru.ru_maxrss) / 1024.0;  // Linux: kilobytes
+  return e;
 }
 
 }  // namespace
 
 std::vector<BenchRun> run_variants(const std::string& scene, const std::vector<BenchVariant>& vs,
-                                   const std::string& out_dir,
-                                   const std::vector<std::string>& common, int steps, bool echo) {
+                                   const std::string& out_dir, const BenchRunOptions& opt) {
   std::vector<BenchRun> runs;
   const std::string exe = self_executable();
   for (const auto& v : vs) {
     BenchRun r;
     r.variant = v;
-    std::string safe = v.name;
+    std::string safe = v.dir.empty() ? v.name : v.dir;
     for (char& c : safe)
       if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
     const fs::path dir = fs::path(out_dir) / safe;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
     r.dir = dir.string();
     std::vector<std::string> args = {exe, "run", scene, "-q", "-o", dir.string()};
-    if (steps > 0) args.insert(args.end(), {"--steps", std::to_string(steps)});
-    for (const auto& o : common) args.insert(args.end(), {"--set", o});
+    if (opt.steps > 0) args.insert(args.end(), {"--steps", std::to_string(opt.steps)});
+    for (const auto& o : opt.common) args.insert(args.end(), {"--set", o});
     for (const auto& o : v.overrides) args.insert(args.end(), {"--set", o});
-    if (echo) std::cerr << "bench: " << v.name << " ..." << std::flush;
-    const auto t0 = std::chrono::steady_clock::now();
-    r.exit_code = spawn_and_wait(args, dir / "bench.stdout", dir / "bench.stderr");
-    r.process_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (opt.echo) std::cerr << "bench: " << v.name << " ..." << std::flush;
+    for (int k = 0; k < std::max(1, opt.repeat); ++k) {
+      fs::remove_all(dir);
+      fs::create_directories(dir);
+      const auto t0 = std::chrono::steady_clock::now();
+      const ChildExit e = spawn_and_wait(args, dir / "bench.stdout", dir / "bench.stderr");
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      r.exit_code = e.code;
+      r.process_seconds = k == 0 ? s : std::min(r.process_seconds, s);
+      r.peak_memory_mb = std::max(r.peak_memory_mb, e.peak_mb);
+      r.repeats = k + 1;
+      if (!r.ok()) break;
+    }
     if (!r.ok()) r.reason = failure_reason(dir);
     if (r.exit_code > 2)
       r.reason = "crashed (exit " + std::to_string(r.exit_code) + ") " + r.reason;
+    if (r.exit_code < 0) r.reason = "could not start " + exe;
     if (fs::exists(dir / "monitor.csv")) {
       try {
         r.monitor = core::read_csv((dir / "monitor.csv").string());
@@ -103,9 +122,10 @@ std::vector<BenchRun> run_variants(const std::string& scene, const std::vector<B
         if (r.reason.empty()) r.reason = std::string("unreadable monitor.csv: ") + e.what();
       }
     }
-    if (echo)
+    if (opt.echo)
       std::cerr << " " << (r.ok() ? "ok" : "failed (exit " + std::to_string(r.exit_code) + ")")
-                << ", " << std::fixed << std::setprecision(1) << r.process_seconds << " s\n";
+                << ", " << std::fixed << std::setprecision(2) << r.process_seconds << " s"
+                << std::defaultfloat << "\n";
     runs.push_back(std::move(r));
   }
   return runs;
@@ -161,8 +181,8 @@ void write_markdown(const std::string& path, const BenchTable& t) {
   auto row = [&](const std::vector<std::string>& cells) {
     f << "|";
     for (const auto& c : cells) {
-      std::string s = c;
-      std::replace(s.begin(), s.end(), '|', '/');
+      std::string s;  // a '|' inside a cell is escaped (Markdown tables)
+      for (char ch : c) s += ch == '|' ? std::string("\\|") : std::string(1, ch);
       f << " " << s << " |";
     }
     f << "\n";
@@ -200,15 +220,18 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   std::vector<std::string> cmd = {python, found.string()};
   cmd.insert(cmd.end(), args.begin(), args.end());
+  const std::string tag = "fsci-plot-" + std::to_string(getpid());
   const fs::path tmp = fs::temp_directory_path();
-  const int rc = spawn_and_wait(cmd, tmp / "fsci-plot.stdout", tmp / "fsci-plot.stderr");
+  const int rc = spawn_and_wait(cmd, tmp / (tag + ".stdout"), tmp / (tag + ".stderr")).code;
   if (rc != 0) {
     std::cerr << "bench: the plot script failed (exit " << rc
               << "; needs python3-matplotlib, scripts/install-deps.sh installs it): "
-              << read_file(tmp / "fsci-plot.stderr") << "\n";
-    return false;
+              << read_file(tmp / (tag + ".stderr")) << "\n";
   }
-  return true;
+  std::error_code ec;
+  fs::remove(tmp / (tag + ".stdout"), ec);
+  fs::remove(tmp / (tag + ".stderr"), ec);
+  return rc == 0;
 }
 
 double column_sum(const core::CsvTable& t, const std::string& col) {
@@ -227,6 +250,12 @@ double column_max(const core::CsvTable& t, const std::string& col) {
   for (const auto& r : t.rows)
     if (std::isfinite(r[c])) m = std::max(m, r[c]);
   return m;
+}
+
+double column_last(const core::CsvTable& t, const std::string& col) {
+  const int c = t.column(col);
+  if (c < 0 || t.rows.empty()) return std::nan("");
+  return t.rows.back()[c];
 }
 
 }  // namespace fsci::app

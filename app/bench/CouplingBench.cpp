@@ -4,9 +4,11 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "app/bench/BenchRunner.hpp"
+#include "app/bench/StudyPlan.hpp"
 #include "core/config/Config.hpp"
 #include "spdlog/fmt/fmt.h"
 
@@ -33,52 +35,22 @@ const char* const kBenchCouplingHelp =
 
 namespace {
 
-struct Variant {
-  std::string name;
-  std::vector<std::string> sets;
-};
-
-const std::vector<Variant>& variants() {
-  static const std::vector<Variant> v = {
-      {"monolithic", {"coupling.algorithm=monolithic"}},
-      {"dn-none",
-       {"coupling.algorithm=dirichlet-neumann", "coupling.scheme=serial",
-        "coupling.acceleration=none"}},
-      {"dn-constant",
-       {"coupling.algorithm=dirichlet-neumann", "coupling.scheme=serial",
-        "coupling.acceleration=constant"}},
-      {"dn-aitken",
-       {"coupling.algorithm=dirichlet-neumann", "coupling.scheme=serial",
-        "coupling.acceleration=aitken"}},
-      {"dn-iqn-ils",
-       {"coupling.algorithm=dirichlet-neumann", "coupling.scheme=serial",
-        "coupling.acceleration=iqn-ils"}},
-      {"dn-iqn-imvj",
-       {"coupling.algorithm=dirichlet-neumann", "coupling.scheme=serial",
-        "coupling.acceleration=iqn-imvj"}},
-      {"dn-parallel-iqn-ils",
-       {"coupling.algorithm=dirichlet-neumann", "coupling.scheme=parallel",
-        "coupling.acceleration=iqn-ils"}},
-      {"dn-parallel-iqn-imvj",
-       {"coupling.algorithm=dirichlet-neumann", "coupling.scheme=parallel",
-        "coupling.acceleration=iqn-imvj"}},
+// The varied key of this study: the coupling algorithm, each value a bundle of overrides.
+StudyKey algorithm_key() {
+  const std::string dn = "coupling.algorithm=dirichlet-neumann";
+  auto dn_with = [&](const char* scheme, const char* acc) {
+    return std::vector<std::string>{dn, std::string("coupling.scheme=") + scheme,
+                                    std::string("coupling.acceleration=") + acc};
   };
-  return v;
-}
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == sep) {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
+  return {"algorithm",
+          {{"monolithic", {"coupling.algorithm=monolithic"}},
+           {"dn-none", dn_with("serial", "none")},
+           {"dn-constant", dn_with("serial", "constant")},
+           {"dn-aitken", dn_with("serial", "aitken")},
+           {"dn-iqn-ils", dn_with("serial", "iqn-ils")},
+           {"dn-iqn-imvj", dn_with("serial", "iqn-imvj")},
+           {"dn-parallel-iqn-ils", dn_with("parallel", "iqn-ils")},
+           {"dn-parallel-iqn-imvj", dn_with("parallel", "iqn-imvj")}}};
 }
 
 // Columns that describe the state (not the solver's effort): compared with the monolithic run.
@@ -90,7 +62,8 @@ bool is_state_column(const std::string& c) {
                                              "coupling_iterations",
                                              "coupling_residual",
                                              "field_solves",
-                                             "fluid_iterations"};
+                                             "fluid_iterations",
+                                             "dofs"};
   return !skip.count(c) && c.find("iterations") == std::string::npos;
 }
 
@@ -101,8 +74,9 @@ std::string num(double v, const char* fmt_ = "{:.3g}") {
 }  // namespace
 
 int bench_coupling(const std::vector<std::string>& args) {
-  std::string scene, out_dir = "bench/results", runs_dir, sweep_key, only;
-  std::vector<std::string> sweep_values, sets;
+  std::string scene, out_dir = "bench/results", runs_dir, only;
+  std::optional<StudyKey> sweep;
+  std::vector<std::string> sets;
   int steps = 0;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -120,13 +94,13 @@ int bench_coupling(const std::vector<std::string>& args) {
       steps = std::stoi(*v);
     } else if (a == "--sweep") {
       const std::string* v = next();
-      const auto eq = v ? v->find('=') : std::string::npos;
-      if (!v || eq == std::string::npos || eq == 0 || eq + 1 == v->size()) {
-        std::cerr << "error: --sweep needs KEY=v1,v2,...\n\n" << kBenchCouplingHelp;
+      try {
+        if (!v) throw StudyError("--sweep needs KEY=v1,v2,...");
+        sweep = parse_vary(*v);
+      } catch (const StudyError& e) {
+        std::cerr << "error: " << e.what() << "\n\n" << kBenchCouplingHelp;
         return 1;
       }
-      sweep_key = v->substr(0, eq);
-      sweep_values = split(v->substr(eq + 1), ',');
     } else if (a == "--set" || a == "-s") {
       const std::string* v = next();
       if (!v) {
@@ -141,7 +115,7 @@ int bench_coupling(const std::vector<std::string>& args) {
         return 1;
       }
       only = *v;
-    } else if (a == "--out") {
+    } else if (a == "--out" || a == "--output" || a == "-o") {
       const std::string* v = next();
       if (!v) {
         std::cerr << "error: --out needs a folder\n";
@@ -187,17 +161,27 @@ int bench_coupling(const std::vector<std::string>& args) {
     return 1;
   }
   if (runs_dir.empty()) runs_dir = (fs::path("out") / "bench" / name).string();
-  std::vector<Variant> chosen;
-  const auto only_list = only.empty() ? std::vector<std::string>{} : split(only, ',');
-  for (const auto& v : variants())
-    if (only_list.empty() ||
-        std::find(only_list.begin(), only_list.end(), v.name) != only_list.end())
-      chosen.push_back(v);
-  if (chosen.empty()) {
+  // The study: the algorithms (those of --only), for each value of the --sweep key.
+  StudyKey algorithms = algorithm_key();
+  if (!only.empty()) {
+    const auto only_list = split_top_level(only, ',');
+    std::erase_if(algorithms.values, [&](const StudyValue& v) {
+      return std::find(only_list.begin(), only_list.end(), v.label) == only_list.end();
+    });
+  }
+  if (algorithms.values.empty()) {
     std::cerr << "error: --only names no known variant\n";
     return 1;
   }
-  if (sweep_values.empty()) sweep_values = {""};
+  std::vector<StudyKey> keys = {algorithms};
+  if (sweep) keys.insert(keys.begin(), *sweep);
+  std::vector<StudyPoint> points = combine(keys, false);
+  std::vector<BenchVariant> variants;
+  for (auto& p : points) {
+    // Named as before the study machinery: algorithm[@sweep value].
+    p.variant.name = sweep ? p.labels[1] + "@" + p.labels[0] : p.labels[0];
+    variants.push_back(p.variant);
+  }
 
   BenchTable table;
   table.title =
@@ -212,22 +196,18 @@ int bench_coupling(const std::vector<std::string>& args) {
                   "time / monolithic",
                   "final-state difference",
                   "note"};
-  if (!sweep_key.empty()) table.header.insert(table.header.begin(), sweep_key);
+  if (sweep) table.header.insert(table.header.begin(), sweep->name);
   std::vector<std::string> plot_args = {"--out",
                                         (fs::path(out_dir) / ("coupling-" + name)).string()};
-  for (const auto& sv : sweep_values) {
-    std::vector<BenchVariant> bv;
-    for (const auto& v : chosen) {
-      BenchVariant b{sweep_key.empty() ? v.name : v.name + "@" + sv, v.sets};
-      if (!sweep_key.empty()) b.overrides.push_back(sweep_key + "=" + sv);
-      bv.push_back(b);
-    }
-    const auto runs = run_variants(scene, bv, runs_dir, sets, steps);
+  const auto runs = run_variants(scene, variants, runs_dir, {sets, steps, 1, true});
+  const size_t per_group = algorithms.values.size();
+  for (size_t g = 0; g * per_group < runs.size(); ++g) {
+    // The monolithic run of this sweep value is the baseline of its group.
     const BenchRun* mono = nullptr;
-    for (const auto& r : runs)
-      if (r.variant.name.rfind("monolithic", 0) == 0 && r.ok()) mono = &r;
+    for (size_t k = g * per_group; k < (g + 1) * per_group; ++k)
+      if (points[k].labels.back() == "monolithic" && runs[k].ok()) mono = &runs[k];
     const double mono_time = mono ? column_sum(mono->monitor, "wall_time") : NAN;
-    for (size_t k = 0; k < runs.size(); ++k) {
+    for (size_t k = g * per_group; k < (g + 1) * per_group; ++k) {
       const auto& r = runs[k];
       const auto& m = r.monitor;
       const size_t n = m.rows.size();
@@ -248,7 +228,7 @@ int bench_coupling(const std::vector<std::string>& args) {
         }
         diff = which.empty() ? "-" : fmt::format("{:.1e} ({})", worst, which);
       }
-      std::vector<std::string> row = {chosen[k].name,
+      std::vector<std::string> row = {points[k].labels.back(),
                                       r.ok() ? "ok" : fmt::format("failed ({})", r.exit_code),
                                       std::to_string(n),
                                       num(its, "{:.2f}"),
@@ -258,11 +238,10 @@ int bench_coupling(const std::vector<std::string>& args) {
                                       mono && r.ok() ? num(wt / mono_time, "{:.2f}") : "-",
                                       diff,
                                       r.reason};
-      if (!sweep_key.empty()) row.insert(row.begin(), sv);
+      if (sweep) row.insert(row.begin(), points[k].labels[0]);
       table.rows.push_back(row);
       plot_args.push_back("--run");
-      plot_args.push_back((sweep_key.empty() ? chosen[k].name : chosen[k].name + "@" + sv) + "=" +
-                          r.dir);
+      plot_args.push_back(r.variant.name + "=" + r.dir);
     }
   }
   table.notes = {
@@ -274,9 +253,9 @@ int bench_coupling(const std::vector<std::string>& args) {
       "monolithic run with the same settings",
       "final-state difference: the largest relative difference of the last step's "
       "monitor values from the monolithic run (and which column)"};
-  if (!sweep_key.empty()) {
+  if (sweep) {
     plot_args.push_back("--sweep");
-    plot_args.push_back(sweep_key);
+    plot_args.push_back(sweep->name);
   }
   print_table(std::cout, table);
   const fs::path base = fs::path(out_dir) / ("coupling-" + name);
@@ -285,7 +264,7 @@ int bench_coupling(const std::vector<std::string>& args) {
   std::cout << "\nwritten: " << base.string() << ".csv, .md\n";
   if (run_plot_script("plot_coupling_bench.py", plot_args))
     std::cout << "plots: " << base.string() << "-residuals.png, -iterations.png"
-              << (sweep_key.empty() ? "" : ", -sweep.png") << "\n";
+              << (sweep ? ", -sweep.png" : "") << "\n";
   return 0;
 }
 

@@ -72,6 +72,9 @@ class Field {
   // Monitor columns this field contributes (names as the issues give them: uy_tip, c_d, ...).
   virtual std::vector<std::string> monitor_columns() const = 0;
   virtual void monitor(std::map<std::string, double>& row) const = 0;
+  // The field's unknowns now, prescribed ones included (the monitor column `dofs` sums them;
+  // a field whose DOF set changes reports the current set; 0: the field does not say).
+  virtual int num_dofs() const { return 0; }
   // Output to <dir>/<name>.xdmf/.h5; `resume_time` set on restart.
   virtual void open_output(const std::string& dir, bool resume, double resume_time) = 0;
   virtual void write_output(double t) = 0;

@@ -62,6 +62,7 @@ class XfemFluidField : public core::Field {
   void commit_step() override;
   void reject_step() override;
   std::vector<std::string> monitor_columns() const override;
+  int num_dofs() const override { return dofs_.num_dofs(); }
   void monitor(std::map<std::string, double>& row) const override;
   void open_output(const std::string& dir, bool resume, double resume_time) override;
   void write_output(double t) override;

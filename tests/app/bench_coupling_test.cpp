@@ -44,5 +44,5 @@ TEST(BenchCoupling, BadOptions) {
   const auto u = run_app("bench coupling '" + uncoupled + "'", dir);
   EXPECT_EQ(u.exit_code, 1);
   EXPECT_NE(u.err.find("no 'coupling' section"), std::string::npos) << u.err;
-  EXPECT_EQ(run_app("bench accuracy '" + scene + "'", dir).exit_code, 1);
+  EXPECT_EQ(run_app("bench nosuchstudy '" + scene + "'", dir).exit_code, 1);
 }
