@@ -52,8 +52,9 @@ constexpr const char* kRunHelp =
     "  -v, --verbose        also Newton iterations on the console\n"
     "  -h, --help           this text\n"
     "\n"
-    "Ctrl-C (or SIGTERM) finishes the current step, writes a checkpoint and exits 130 (143);\n"
-    "continue with --restart. A second Ctrl-C stops at once.\n";
+    "Ctrl-C (or SIGTERM) stops at the end of the current Newton iteration (a step that has\n"
+    "not converged is rolled back), writes a checkpoint of the last accepted step and exits\n"
+    "130 (143); continue with --restart. A second Ctrl-C stops at once.\n";
 
 constexpr const char* kCheckHelp =
     "usage: fsci check SCENE.yaml [--set KEY=VALUE]...\n"

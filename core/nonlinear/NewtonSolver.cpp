@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/log/Log.hpp"
+#include "core/util/StopSignal.hpp"
 #include "spdlog/fmt/fmt.h"
 
 namespace fsci::core {
@@ -128,6 +129,15 @@ NewtonResult NewtonSolver::solve(NewtonSystem& system, SparseMatrix& J) {
     if (ok && !changed) {
       res.converged = true;
       res.iterations = k;
+      return res;
+    }
+    // A stop request (SIGINT/SIGTERM, core/util/StopSignal.hpp) during a long step: an iterate
+    // that converged was returned above; otherwise stop before the next linear solve, unconverged,
+    // so that the time loop rolls the step back within one iteration (and sees the request).
+    if (const int sig = stop_signal()) {
+      res.iterations = k;
+      res.failure = fmt::format("stopped by {} at iteration {}", signal_name(sig), k);
+      log->warn("{}", res.failure);
       return res;
     }
     if (k >= p.max_iterations) {

@@ -25,7 +25,15 @@ std::string format_seconds(double s) {
 }
 }  // namespace
 
-double next_dt(const TimeLoopParams& p, double h) {
+double next_dt(const TimeLoopParams& p, double h, int iterations) {
+  if (p.adaptive()) {
+    if (!(h > 0)) return p.dt;
+    const double top = p.largest_dt();
+    if (iterations > p.easy_iterations) return std::min(h, top);
+    // A step that lands within round-off of the largest one is the largest one.
+    const double grown = h * p.grow_factor;
+    return grown >= top * (1 - 1e-12) ? top : grown;
+  }
   if (!(h > 0) || h >= p.dt * (1 - 1e-12)) return p.dt;
   return std::min(p.dt, h / p.cutback_factor);
 }
@@ -40,7 +48,7 @@ TimeLoopResult run_time_loop(const TimeLoopParams& p, TimeStepper& stepper, int 
   const double span = p.end - t_start;
   // Tolerance so that accumulated round-off does not produce an extra sliver step.
   const double eps = 1e-10 * std::max(std::abs(p.dt), 1e-300);
-  double t = t_start, dt = dt_start > 0 ? std::min(dt_start, p.dt) : p.dt;
+  double t = t_start, dt = dt_start > 0 ? std::min(dt_start, p.largest_dt()) : p.dt;
   int step = steps_done, consecutive_cuts = 0;
   while (t < p.end - eps) {
     // A failed step was restored before coming back here, so stopping keeps the last good state.
@@ -54,6 +62,15 @@ TimeLoopResult run_time_loop(const TimeLoopParams& p, TimeStepper& stepper, int 
     StepOutcome out = stepper.try_step(step + 1, t, h);
     if (!out.converged) {
       stepper.restore();
+      // Stopped inside the step (a Newton that polls the signal) or during a failing one: the
+      // last accepted state stands, no cut-back is tried.
+      if (const int sig = stepper.stop_requested()) {
+        res.stop_signal = sig;
+        res.failure = "stopped on request during step " + std::to_string(step + 1) +
+                      " (rolled back to step " + std::to_string(step) + ")";
+        log->warn("step {} at t = {:.6g} rolled back: {}", step + 1, t, out.failure);
+        return res;
+      }
       const double h_new = h * p.cutback_factor;
       if (consecutive_cuts >= p.max_cutbacks || h_new < p.dt_min) {
         res.failure = fmt::format("step {} from t = {:.6g} with dt = {:.6g} failed: {}", step + 1,
@@ -72,11 +89,14 @@ TimeLoopResult run_time_loop(const TimeLoopParams& p, TimeStepper& stepper, int 
     }
     ++step;
     t = (std::abs(t + h - p.end) < eps) ? p.end : t + h;
+    // Grow back after a cut-back, or adapt, from the step taken (a step cut short by the end
+    // time plans as a restart from its checkpoint would).
+    dt = next_dt(p, h, out.iterations);
+    stepper.planned_dt(dt);
     stepper.accept(step, t, h);
     res.last_step = step;
     res.last_time = t;
     consecutive_cuts = 0;
-    dt = next_dt(p, dt);  // grow back after a cut-back
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     const double done = (t - t_start) / span;
@@ -86,6 +106,7 @@ TimeLoopResult run_time_loop(const TimeLoopParams& p, TimeStepper& stepper, int 
         last ? "done" : "ETA " + format_seconds(done > 0 ? wall * (1 - done) / done : 0);
     log->info("step {:5d}  t = {:<10.6g} iterations {:3d}  wall {}  {}", step, t, out.iterations,
               format_seconds(wall), eta);
+    if (p.max_steps > 0 && step - steps_done >= p.max_steps) break;
   }
   res.completed = true;
   return res;

@@ -24,9 +24,11 @@ extern "C" void on_stop_signal(int sig) {
   }
   g_stop_signal = sig;
   say(sig == SIGINT
-          ? "\nfsci: interrupt (SIGINT): finishing the current step, then writing a checkpoint "
+          ? "\nfsci: interrupt (SIGINT): stopping at the end of the current Newton iteration (the "
+            "step is kept if it has converged, else rolled back), then writing a checkpoint "
             "(interrupt again to stop at once)\n"
-          : "\nfsci: SIGTERM: finishing the current step, then writing a checkpoint\n");
+          : "\nfsci: SIGTERM: stopping at the end of the current Newton iteration (the step is "
+            "kept if it has converged, else rolled back), then writing a checkpoint\n");
 }
 
 }  // namespace
@@ -43,6 +45,10 @@ void install_stop_handlers() {
 
 int stop_signal() {
   return g_stop_signal;
+}
+
+void clear_stop_signal() {
+  g_stop_signal = 0;
 }
 
 const char* signal_name(int signal) {

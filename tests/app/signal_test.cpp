@@ -156,15 +156,16 @@ TEST(Signals, SigtermCheckpointsTheLastStepAndExits143) {
 
 TEST(Signals, SecondSigintStopsAtOnce) {
   const fs::path dir = scratch_dir("signal_twice");
-  // A finer mesh: steps of about a second, so the second signal arrives within a step.
-  const pid_t pid = start_run(dir, "stopped", {"fields.structure.bodies[0].mesh.cells=[200, 20]"});
+  // A finer mesh: Newton iterations of about a second (Newton stops at the end of the one the
+  // first signal arrives in), so the second signal arrives while the first is being handled.
+  const pid_t pid = start_run(dir, "stopped", {"fields.structure.bodies[0].mesh.cells=[400, 40]"});
   ASSERT_GT(pid, 0);
   wait_for_rows(dir / "stopped" / "monitor.csv", 1);
   kill(pid, SIGINT);
   // Standard signals do not queue: send the second only once the first has been handled.
   const fs::path err_file = dir / "stopped.stderr";
   const auto start = std::chrono::steady_clock::now();
-  while (read_text(err_file).find("finishing the current step") == std::string::npos &&
+  while (read_text(err_file).find("interrupt (SIGINT)") == std::string::npos &&
          std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
     std::this_thread::sleep_for(std::chrono::microseconds(200));
   kill(pid, SIGINT);

@@ -65,6 +65,24 @@ TEST(TimeLoopStop, FailedStepIsRolledBackInsteadOfCutBack) {
   EXPECT_NEAR(r.last_time, 0.2, 1e-12);
   EXPECT_EQ(s.calls, 3);
   EXPECT_EQ(s.restores, 1);
+  EXPECT_EQ(r.cutbacks, 0) << "a stop request is not a reason to cut dt";
+}
+
+// A step stopped from inside (a Newton that polls the signal reports it unconverged) is a stop,
+// not a failure, even without cut-backs: exit 130/143 with the last good state, not exit 2.
+TEST(TimeLoopStop, StepStoppedFromInsideIsAStopNotAFailure) {
+  fsci::core::TimeLoopParams p;
+  p.end = 1.0;
+  p.dt = 0.1;
+  ScriptedStepper s;
+  s.fail = {4};
+  s.stop_after_calls = 4;
+  const auto r = fsci::core::run_time_loop(p, s);
+  EXPECT_FALSE(r.completed);
+  EXPECT_EQ(r.stop_signal, SIGINT);
+  EXPECT_EQ(r.last_step, 3);
+  EXPECT_EQ(s.restores, 1);
+  EXPECT_NE(r.failure.find("rolled back to step 3"), std::string::npos) << r.failure;
 }
 
 TEST(TimeLoopStop, StopBeforeTheFirstStepRunsNone) {
