@@ -7,9 +7,11 @@
 #include "core/mesh/MeshFromConfig.hpp"
 #include "coupling/Scene.hpp"
 #include "fluid/FluidFieldFactory.hpp"
+#include "fluid/FluidTimeScale.hpp"
 #include "fluid/xfem/XfemConfig.hpp"
 #include "fluid/xfem/XfemFluidField.hpp"
 #include "structure/StructureFieldFactory.hpp"
+#include "structure/StructureTimeScale.hpp"
 
 namespace fsci::coupling {
 namespace {
@@ -106,7 +108,10 @@ const std::vector<FieldKind>& field_kinds() {
          [](const std::shared_ptr<void>& p) -> std::optional<core::InterfaceSurface> {
            return structure_surface(*std::static_pointer_cast<structure::StructureConfig>(p));
          },
-         [](const std::shared_ptr<void>&) { return std::string(); }});
+         [](const std::shared_ptr<void>&) { return std::string(); },
+         [](const std::shared_ptr<void>& p, const core::TimeLoopParams&) {
+           return structure::time_scale(*std::static_pointer_cast<structure::StructureConfig>(p));
+         }});
     k.push_back({"fluid",
                  [](const core::ConfigNode& n, const core::FieldContext& ctx) {
                    auto c = std::make_shared<FluidChoice>();
@@ -154,6 +159,12 @@ const std::vector<FieldKind>& field_kinds() {
                      return "the monolithic algorithm needs the fluid's Newton linearization "
                             "(no Picard iterations)";
                    return "";
+                 },
+                 [](const std::shared_ptr<void>& p,
+                    const core::TimeLoopParams& t) -> std::optional<core::TimeScale> {
+                   const auto& c = *std::static_pointer_cast<FluidChoice>(p);
+                   if (!c.body_fitted) return std::nullopt;  // XFEM fluid: not yet
+                   return fluid::time_scale(*c.body_fitted, t.end);
                  }});
     return k;
   }();

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/config/SolverConfig.hpp"
+#include "core/log/Log.hpp"
 #include "coupling/CouplingFactory.hpp"
 #include "coupling/StructureContact.hpp"
 #include "spdlog/fmt/fmt.h"
@@ -48,7 +49,23 @@ core::TimeLoopParams parse_time(const core::ConfigNode& t) {
                 fmt::format("the time step {:.6g} is below the resolution of time values near "
                             "t = {:.6g} ({:.3g}); shift time.start towards 0 or give a larger step",
                             p.dt, std::max(std::abs(p.start), std::abs(p.end)), resolution));
-  p.max_cutbacks = t.get_int("max_cutbacks", 0, core::Range::closed(0, 50));
+  // Adaptive stepping: `adapt: true` (the defaults) or a map of them; cut-backs on by default.
+  const bool adapt_map = t.has("adapt") && t.yaml()["adapt"].IsMap();
+  if (adapt_map || (t.has("adapt") && t.get_bool("adapt"))) {
+    p.easy_iterations = 4;
+    p.grow_factor = 1.5;
+    p.dt_max = p.dt;
+    if (adapt_map) {
+      const core::ConfigNode a = t.child("adapt");
+      p.easy_iterations = a.get_int("easy_iterations", 4, core::Range::closed(1, 1000));
+      p.grow_factor = a.get_number("grow_factor", 1.5, core::Range{1.0, 10.0, true, false});
+      p.dt_max = a.get_number("dt_max", p.dt, core::Range::positive());
+      if (p.dt_max < p.dt)
+        a.error_for({"dt_max"}, fmt::format("dt_max = {:.6g} is below the initial time step {:.6g}",
+                                            p.dt_max, p.dt));
+    }
+  }
+  p.max_cutbacks = t.get_int("max_cutbacks", p.adaptive() ? 5 : 0, core::Range::closed(0, 50));
   p.cutback_factor = t.get_number("cutback_factor", 0.5, core::Range{0.0, 1.0, true, true});
   p.dt_min = t.get_number("dt_min", 0.0, core::Range::non_negative());
   if (p.dt_min > p.dt)
@@ -161,6 +178,20 @@ Scene build_scene(const core::Config& config, bool build_fields) {
   scene.reference = parse_reference(root);
   // Before any work: every key in the file must have been asked for.
   config.check_unknown_keys();
+
+  // time.dt against the fields' physical time scales: far below one is a mistake of units or
+  // of a digit (warned), or a run that cannot resolve anything (rejected).
+  for (const auto& [kind, handle] : parsed) {
+    if (!kind->time_scale) continue;
+    const auto scale = kind->time_scale(handle, scene.time);
+    if (!scale) continue;
+    const core::DtCheck dc = core::check_dt(*scale, scene.time.dt);
+    if (dc.reject) {
+      const core::ConfigNode t = root.child("time");
+      t.error_for({t.has("dt") ? "dt" : "steps"}, dc.message);
+    }
+    if (!dc.message.empty()) core::logger("fsci")->warn("time.dt: {}", dc.message);
+  }
 
   // Before anything large is allocated: will the fields fit in memory?
   for (const auto& [kind, handle] : parsed)

@@ -14,6 +14,7 @@
 #include "core/field/FieldContext.hpp"
 #include "core/la/ThreadPlan.hpp"
 #include "core/time/TimeLoop.hpp"
+#include "core/time/TimeScale.hpp"
 #include "core/util/MemoryEstimate.hpp"
 #include "coupling/CouplingAlgorithm.hpp"
 #include "coupling/CouplingParams.hpp"
@@ -71,6 +72,11 @@ struct FieldKind {
   std::function<std::optional<core::InterfaceSurface>(const std::shared_ptr<void>&)> surface;
   // Why the parsed section cannot take part in the monolithic coupling ("" when it can).
   std::function<std::string(const std::shared_ptr<void>&)> monolithic_refusal;
+  // The field's physical time scale over the scene's time frame (core/time/TimeScale.hpp), or
+  // nothing (statics, stationary flow): time.dt far below it is warned about or rejected.
+  std::function<std::optional<core::TimeScale>(const std::shared_ptr<void>&,
+                                               const core::TimeLoopParams&)>
+      time_scale;
 };
 const std::vector<FieldKind>& field_kinds();
 

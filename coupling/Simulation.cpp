@@ -76,6 +76,7 @@ class SceneStepper : public core::TimeStepper {
   }
 
   int stop_requested() const override { return core::stop_signal(); }
+  void planned_dt(double dt) override { planned_dt_ = dt; }
 
   void accept(int step, double t_new, double dt) override {
     if (scene_.coupling)
@@ -121,7 +122,8 @@ class SceneStepper : public core::TimeStepper {
     cp.step = step;
     cp.time = t;
     cp.dt = dt;
-    cp.strings["scene"] = scene_.name;  // a --restart of another scene is refused
+    cp.scalars["time/dt_next"] = planned_dt_;  // the step a restart tries first
+    cp.strings["scene"] = scene_.name;         // a --restart of another scene is refused
     for (auto& f : scene_.fields) f->save(cp);
     if (scene_.coupling) scene_.coupling->save(cp);
     cp.write((fs::path(out_dir_) / "checkpoint.h5").string());
@@ -169,7 +171,7 @@ class SceneStepper : public core::TimeStepper {
   double end_time_;  // of this run (--steps may end it before the scene's end)
   std::chrono::steady_clock::time_point step_start_;
   int last_iterations_ = 0, last_step_ = -1, written_step_ = -1, checkpoint_step_ = -1;
-  double last_time_ = 0, last_dt_ = 0;
+  double last_time_ = 0, last_dt_ = 0, planned_dt_ = 0;
   std::map<std::string, double> last_row_;
 };
 
@@ -245,8 +247,9 @@ int run_simulation(const RunOptions& opt) {
     std::cerr << e.what() << "\n";
     return 1;
   } catch (const std::bad_alloc&) {
-    std::cerr << "error: out of memory while reading the scene and building its meshes; give a "
-                 "coarser mesh\n";
+    std::cerr << "error: out of memory while setting up the scene (its meshes, DOF maps and matrix "
+                 "patterns); give a coarser mesh, or an iterative linear solver (solver: {linear: "
+                 "{type: cg}} for a symmetric structure, {type: gmres} otherwise)\n";
     return 2;
   }
   if (const int sig = core::stop_signal(); sig && !opt.check_only) {
@@ -325,12 +328,15 @@ int run_simulation(const RunOptions& opt) {
       if (scene.coupling) scene.coupling->load(cp);
       steps_done = cp.step;
       t0 = cp.time;
-      // A run that was cut back continues with the step it would have taken next.
-      dt_start = core::next_dt(tp, cp.dt);
+      // A run that was cut back or adapted continues with the step it would have taken next
+      // (checkpoints written before time/dt_next existed: grown back from the last step).
+      const auto planned = cp.scalars.find("time/dt_next");
+      dt_start = planned != cp.scalars.end() && planned->second > 0 ? planned->second
+                                                                    : core::next_dt(tp, cp.dt);
       log->info("restarting from step {} at t = {} with dt = {} ({})", cp.step, cp.time, dt_start,
                 cp_path.string());
     }
-    if (opt.max_steps > 0) tp.end = std::min(tp.end, t0 + opt.max_steps * tp.dt);
+    tp.max_steps = opt.max_steps;  // a count of steps, whatever their length (cut-backs, adapt)
     for (auto& f : scene.fields) f->open_output(out.string(), opt.restart, t0);
     core::CsvMonitor monitor((out / "monitor.csv").string(), columns,
                              opt.restart ? steps_done : -1);
@@ -356,6 +362,7 @@ int run_simulation(const RunOptions& opt) {
       core::flush_logs();
       return 2;
     }
+    stepper.write_last_good_state();  // --steps: the output and checkpoint of the last step
     log_resources(start);
     // The result on stdout (kept by -q; `fsci run x.yaml > result.txt` captures it).
     core::log_result(fmt::format("done: {} steps, t = {:.6g}", result.last_step, result.last_time));

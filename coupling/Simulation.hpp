@@ -19,7 +19,7 @@ struct RunOptions {
   std::string output_dir;              // "" = out/<scene>
   std::vector<std::string> overrides;  // "a.b=c"
   bool restart = false;
-  int max_steps = 0;  // > 0: stop after this many steps (time.end moved forward)
+  int max_steps = 0;  // > 0: stop after this many steps (a checkpoint of the last one is written)
   bool check_only = false;
   bool quiet = false, verbose = false;
 };

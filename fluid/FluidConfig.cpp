@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/config/SolverConfig.hpp"
+#include "core/fem/InputPoints.hpp"
 #include "core/mesh/MeshFromConfig.hpp"
 #include "core/mesh/PointLocator.hpp"
 #include "fluid/FluidAssembler.hpp"
@@ -90,6 +91,27 @@ std::vector<int> boundary_nodes(const core::Mesh& mesh, const ConfigNode& n, con
     msg += "; node sets: " + (mesh.node_set_names().empty() ? "(none)" : mesh.node_set_names());
   if (!hint.empty()) msg += "; did you mean '" + hint + "'?";
   n.error(key, msg);
+}
+
+// The expression at `key` of `n` (or the list element `index` of it) must be finite at the points
+// where the fluid evaluates it, at the start time.
+void require_finite(const Expression& e, const std::vector<double>& xyz, const FluidConfig& c,
+                    const ConfigNode& n, const std::string& key, int index,
+                    const std::string& where) {
+  const auto msg = core::non_finite_at(e, xyz, c.t_start, c.dim);
+  if (!msg) return;
+  const std::string text = *msg + " (" + where +
+                           "); give an expression that is finite everywhere it applies at the "
+                           "start time";
+  if (index < 0) n.error(key, text);
+  n.sequence(key)[index].error(text);
+}
+
+void require_finite(const std::vector<Expression>& v, const std::vector<double>& xyz,
+                    const FluidConfig& c, const ConfigNode& n, const std::string& key,
+                    const std::string& where) {
+  for (size_t i = 0; i < v.size(); ++i)
+    require_finite(v[i], xyz, c, n, key, static_cast<int>(i), where);
 }
 
 std::array<double, 3> position3(const ConfigNode& n, const std::string& key, int dim) {
@@ -212,6 +234,11 @@ FluidConfig parse_fluid_config(const ConfigNode& node, const core::FieldContext&
     bc.boundary = d.get_string("boundary");
     bc.nodes = boundary_nodes(c.mesh, d, "boundary", false);
     bc.value = vector_expression(d, "velocity", dim, true, consts);
+    const auto xyz = core::node_points(c.mesh, bc.nodes);
+    for (int i = 0; i < dim; ++i)
+      if (bc.value[i])
+        require_finite(*bc.value[i], xyz, c, d, "velocity", i,
+                       "at a node of boundary '" + bc.boundary + "'");
     for (int n : bc.nodes)
       for (int i = 0; i < dim; ++i)
         if (bc.value[i]) fixed[n][i] = 1;
@@ -261,12 +288,29 @@ FluidConfig parse_fluid_config(const ConfigNode& node, const core::FieldContext&
     bc.boundary = d.get_string("boundary");
     boundary_nodes(c.mesh, d, "boundary", true);
     bc.value = full_vector(d, "value", dim, consts);
+    require_finite(bc.value, core::face_points(c.mesh, *c.mesh.find_face_set(bc.boundary)), c, d,
+                   "value", "on face set '" + bc.boundary + "'");
     c.traction.push_back(std::move(bc));
   }
-  if (node.has("body_force")) c.body_force = full_vector(node, "body_force", dim, consts);
+  std::vector<double> volume;  // every node and Gauss point, computed when first needed
+  auto volume_points = [&]() -> const std::vector<double>& {
+    if (volume.empty()) volume = core::cell_points(c.mesh);
+    return volume;
+  };
+  const std::string inside = "inside the fluid";
+  if (node.has("body_force")) {
+    c.body_force = full_vector(node, "body_force", dim, consts);
+    require_finite(c.body_force, volume_points(), c, node, "body_force", inside);
+  }
   if (auto ini = node.optional_child("initial")) {
-    if (ini->has("velocity")) c.initial_velocity = full_vector(*ini, "velocity", dim, consts);
-    if (ini->has("pressure")) c.initial_pressure = keyed_expression(*ini, "pressure", consts);
+    if (ini->has("velocity")) {
+      c.initial_velocity = full_vector(*ini, "velocity", dim, consts);
+      require_finite(c.initial_velocity, volume_points(), c, *ini, "velocity", inside);
+    }
+    if (ini->has("pressure")) {
+      c.initial_pressure = keyed_expression(*ini, "pressure", consts);
+      require_finite(*c.initial_pressure, volume_points(), c, *ini, "pressure", -1, inside);
+    }
   }
   if (auto pf = node.optional_child("pressure_fix")) {
     c.pressure_fix_position = position3(*pf, "position", dim);
@@ -275,7 +319,12 @@ FluidConfig parse_fluid_config(const ConfigNode& node, const core::FieldContext&
       pf->error("position",
                 "the point lies outside the fluid mesh; give a point inside the fluid (the "
                 "pressure is fixed at the pressure node nearest to it)");
-    if (pf->has("value")) c.pressure_fix_value = keyed_expression(*pf, "value", consts);
+    if (pf->has("value")) {
+      c.pressure_fix_value = keyed_expression(*pf, "value", consts);
+      const auto& x = *c.pressure_fix_position;
+      require_finite(c.pressure_fix_value, {x[0], x[1], x[2]}, c, *pf, "value", -1,
+                     "at the pressure_fix position");
+    }
   }
 
   // Monitors.

@@ -8,12 +8,18 @@
 
 #include "core/config/SolverConfig.hpp"
 #include "core/expr/Expression.hpp"
+#include "core/log/Log.hpp"
 #include "core/mesh/MeshFromConfig.hpp"
 #include "core/mesh/PointLocator.hpp"
+#include "structure/StartValueCheck.hpp"
 
 namespace fsci::structure {
 
 namespace {
+
+// From this Poisson ratio on, standard linear cells lock noticeably (Cook's membrane, quad4
+// 16 x 16 at 0.499: -10 % and more, tests/structure/verification/locking_test.cpp).
+constexpr double kLockingPoissonRatio = 0.49;
 
 using core::ConfigNode;
 using core::InputError;
@@ -154,6 +160,22 @@ BodyConfig parse_body(const ConfigNode& n, int index, const core::FieldContext& 
                                 " (quadratic cells do not lock: use technology: standard)");
   if (n.has("quadrature_degree"))
     b.quadrature_degree = n.get_int("quadrature_degree", Range::closed(1, 20));
+  // Nearly incompressible: linear cells without F-bar lock (the displacement comes out far too
+  // small, silently), so say so before the run.
+  const double nu = b.material.elastic.poisson_ratio;
+  if (nu >= kLockingPoissonRatio && b.technology == Technology::standard)
+    for (const auto& blk : b.mesh.blocks)
+      if (core::cell_order(blk.type) == 1) {
+        const bool fbar = technology_supported(blk.type, Technology::fbar);
+        core::logger("structure")
+            ->warn(
+                "{}: poisson_ratio = {} with standard {} cells: linear cells lock near "
+                "incompressibility (volumetric locking: displacements far too small); use {}",
+                n.path(), nu, core::cell_name(blk.type),
+                fbar ? "technology: fbar, or quadratic cells"
+                     : "quadratic cells (tri6, tet10; or quad4/hex8 with technology: fbar)");
+        break;
+      }
   return b;
 }
 
@@ -407,6 +429,7 @@ StructureConfig parse_structure_config(const ConfigNode& s, const core::FieldCon
                                    "sparse-lu or gmres (or leave the type out to choose "
                                    "automatically)");
   }
+  check_values_at_start(s, c);  // last: every other key is known to be valid
   return c;
 }
 

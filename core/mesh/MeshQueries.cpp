@@ -2,6 +2,7 @@
 // detection and the volume. Setup code: run-time cell types, but every Jacobian is fixed-size.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -10,6 +11,7 @@
 #include "core/fem/Geometry.hpp"
 #include "core/fem/Quadrature.hpp"
 #include "core/fem/ShapeFunctions.hpp"
+#include "core/mesh/CellLength.hpp"
 #include "core/mesh/Mesh.hpp"
 
 namespace fsci::core {
@@ -170,6 +172,24 @@ double mesh_volume(const Mesh& mesh) {
   if (mesh.dim == 2) return volume<2>(mesh);
   if (mesh.dim == 3) return volume<3>(mesh);
   return 0.0;
+}
+
+double smallest_cell_length(const Mesh& mesh) {
+  double h2 = std::numeric_limits<double>::infinity();
+  for (const CellBlock& b : mesh.blocks) {
+    const int nv = cell_num_vertices(b.type);
+    for (int c = 0; c < b.num_cells(); ++c) {
+      const auto cell = b.cell(c);
+      for (int i = 0; i < nv; ++i)
+        for (int j = i + 1; j < nv; ++j) {
+          const double* a = mesh.node(cell[i]);
+          const double* d = mesh.node(cell[j]);
+          const double dx = a[0] - d[0], dy = a[1] - d[1], dz = a[2] - d[2];
+          h2 = std::min(h2, dx * dx + dy * dy + dz * dz);
+        }
+    }
+  }
+  return std::isfinite(h2) ? std::sqrt(h2) : 0.0;
 }
 
 }  // namespace fsci::core

@@ -3,8 +3,10 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -159,6 +161,17 @@ MemoryEstimate estimate_field_memory(const MeshSize& m, int components, SolverMe
 }
 
 double available_memory_bytes() {
+  if (const char* env = std::getenv("FSCI_MEMORY_AVAILABLE"); env && *env) {
+    char* end = nullptr;
+    double v = std::strtod(env, &end);
+    // An optional suffix k, M, G, T (either case).
+    static const std::string suffixes = "kmgt";
+    if (end && *end) {
+      const size_t i = suffixes.find(static_cast<char>(std::tolower(*end)));
+      v = i == std::string::npos ? 0 : v * std::pow(1e3, static_cast<double>(i + 1));
+    }
+    if (std::isfinite(v) && v > 0) return v;
+  }
   double avail = meminfo_bytes("MemAvailable");
   if (const double limit = cgroup_value("memory.max"); limit > 0) {
     const double left = std::max(0.0, limit - cgroup_value("memory.current"));

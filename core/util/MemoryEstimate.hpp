@@ -46,7 +46,10 @@ MemoryEstimate estimate_field_memory(const MeshSize& m, int components, SolverMe
 double direct_factor_nonzeros(double dofs, int components, int dim);
 
 // Memory this process may still allocate: MemAvailable of /proc/meminfo, lowered by a cgroup
-// memory limit and by the address-space limit (ulimit -v) when set; 0 when unknown.
+// memory limit and by the address-space limit (ulimit -v) when set; 0 when unknown. The
+// environment variable FSCI_MEMORY_AVAILABLE (bytes, or with a suffix k, M, G, T: "8G") replaces
+// it: for a machine whose limits the process cannot see, or to let a run that the conservative
+// estimate refuses try anyway (an allocation that then fails still ends the run with exit 2).
 double available_memory_bytes();
 // "512 kB", "12 MB", "3.4 GB".
 std::string format_bytes(double bytes);

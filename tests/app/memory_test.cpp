@@ -20,10 +20,12 @@ namespace {
 const std::string kCook = std::string(FSCI_SOURCE_DIR) + "/configs/cooks-membrane.yaml";
 const std::string kCantilever = std::string(FSCI_SOURCE_DIR) + "/configs/cantilever-dynamics.yaml";
 
-// fsci under an address-space limit (ulimit -v, in kB): the available memory it sees.
-fsci::test::AppResult run_limited(const std::string& args, const fs::path& dir, long kb) {
-  const std::string cmd = "cd '" + dir.string() + "' && ulimit -v " + std::to_string(kb) + " && '" +
-                          FSCI_APP + "' " + args + " > app.stdout 2> app.stderr";
+// fsci under an address-space limit (ulimit -v, in kB): the available memory it sees; `env`:
+// VAR=value words before the command.
+fsci::test::AppResult run_limited(const std::string& args, const fs::path& dir, long kb,
+                                  const std::string& env = "") {
+  const std::string cmd = "cd '" + dir.string() + "' && ulimit -v " + std::to_string(kb) + " && " +
+                          env + " '" + FSCI_APP + "' " + args + " > app.stdout 2> app.stderr";
   const int status = std::system(cmd.c_str());
   fsci::test::AppResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -89,4 +91,22 @@ TEST(Memory, RunOverTheAvailableMemoryStopsWithTheEstimateAndARemedy) {
                   dir, 2000000);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("memory estimate "));
+}
+
+// An allocation that fails although the estimate let the run start (here: the estimate is told
+// there is a terabyte, FSCI_MEMORY_AVAILABLE, while ulimit -v allows 600 MB) is a real
+// std::bad_alloc: exit 2 with a message that names the cause and the remedy, never an abort.
+TEST(Memory, AnAllocationThatFailsAnywayExits2WithAMessage) {
+  const fs::path dir = scratch_dir("memory_bad_alloc");
+  // 2000 x 2000 quad9 cells: 16 million nodes, about 0.6 GB for the mesh alone.
+  auto r =
+      run_limited("run '" + kCook + "' -o out --set fields.structure.bodies[0].mesh.cells=2000",
+                  dir, 600000, "FSCI_MEMORY_AVAILABLE=1T");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("out of memory while setting up the scene"));
+  EXPECT_THAT(r.err, HasSubstr("give a coarser mesh"));
+  // Without the override the guard stops it first, with exit 1.
+  r = run_limited("run '" + kCook + "' -o out --set fields.structure.bodies[0].mesh.cells=2000",
+                  dir, 600000);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
 }
