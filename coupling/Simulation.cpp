@@ -210,6 +210,31 @@ std::string shell_word(const std::string& w) {
   return q + "'";
 }
 
+// What to try after a failed step: a step that Newton (or the coupling) could not take is most
+// often too large for it (a load step that inverts cells, a nearly incompressible solid, a
+// strong flow change), so first a smaller or adaptive step; then what the failure names.
+std::string failure_remedy(const core::TimeLoopParams& tp, const std::string& failure) {
+  std::string r;
+  if (tp.max_cutbacks == 0)
+    r = "retry a failed step with a smaller dt: time.adapt: true (or time.max_cutbacks: 5), or a "
+        "smaller time.dt";
+  else
+    r = fmt::format(
+        "the step failed after {} cut-backs: allow more (time.max_cutbacks) or a smaller "
+        "time.dt_min, or start with a smaller time.dt",
+        tp.max_cutbacks);
+  if (failure.find("inverted") != std::string::npos)
+    r += "; a cell inverted: smaller load steps, a finer mesh there, or for a nearly "
+         "incompressible solid technology: fbar (quad4, hex8) or quadratic cells";
+  else if (failure.find("linear solver failed") != std::string::npos)
+    r += "; the linear solver failed: check the boundary conditions (a body free to move makes "
+         "the tangent singular) or choose another solver (solver.linear.type)";
+  else if (failure.find("coupling") != std::string::npos)
+    r += "; the coupling did not converge: a stronger acceleration (coupling.acceleration: "
+         "iqn-ils) or coupling.algorithm: monolithic for strong added mass";
+  return r;
+}
+
 // A run stopped by SIGINT/SIGTERM: where it stopped, what is on disk, how to continue.
 void report_stop(const core::TimeLoopResult& result, const RunOptions& opt, const fs::path& out) {
   auto log = core::logger("fsci");
@@ -359,6 +384,7 @@ int run_simulation(const RunOptions& opt) {
       log->error("run failed: {}", result.failure);
       log->error("last good state: step {} at t = {} (written to {})", result.last_step,
                  result.last_time, out.string());
+      log->error("remedy: {}", failure_remedy(tp, result.failure));
       core::flush_logs();
       return 2;
     }
