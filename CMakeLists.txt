@@ -16,9 +16,21 @@ option(FSCI_WERROR "Treat warnings as errors" OFF)
 option(FSCI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FSCI_BUILD_TESTS "Build the tests" ON)
 option(FSCI_BUILD_BENCH "Build the benchmarks" ON)
+option(FSCI_FUZZ "Build the libFuzzer targets in fuzz/ (clang only: the fuzz preset)" OFF)
 
 if(FSCI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(FSCI_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FSCI_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
+  endif()
+  # Coverage feedback for libFuzzer in every library, and ASan + UBSan to turn memory errors
+  # and undefined behaviour into findings.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -46,4 +58,8 @@ if(FSCI_BUILD_TESTS)
 endif()
 if(FSCI_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FSCI_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()

@@ -388,7 +388,10 @@ Mesh merge_meshes(const std::vector<Mesh>& parts, double tolerance) {
     ns.erase(std::unique(ns.begin(), ns.end()), ns.end());
   }
   // Internal faces (present twice once glued) leave the '_' face sets.
-  for (auto& [name, fs] : out.face_sets) {
+  for (auto& entry : out.face_sets) {
+    // Not a structured binding: clang before 16 cannot capture one in the lambda below.
+    const std::string& name = entry.first;
+    CellBlock& fs = entry.second;
     if (name.empty() || name[0] != '_' || fs.num_cells() == 0) continue;
     const int npc = fs.nodes_per_cell(), nv = cell_num_vertices(fs.type);
     auto key = [&](int f) {
