@@ -21,6 +21,9 @@ option(FSCI_FUZZ "Build the libFuzzer targets in fuzz/ (clang only: the fuzz pre
 if(FSCI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Sanitizer builds also check every scatter into a sparse pattern (core/la/SparseMatrix.hpp;
+  # Debug builds check it anyway).
+  add_compile_definitions(FSCI_CHECKED_SCATTER)
 endif()
 
 if(FSCI_FUZZ)

@@ -168,23 +168,22 @@ void FluidAssembler::loop(int block, const KernelParams& kp, const State& s,
   }
 }
 
-void FluidAssembler::assemble(const KernelParams& kp, const State& s, core::SparseMatrix* K,
-                              Eigen::VectorXd* r) const {
+void FluidAssembler::assemble(const KernelParams& kp, const State& s, const core::MatrixBlock& K,
+                              Eigen::Ref<Eigen::VectorXd> r) const {
   std::vector<int> eqs;
   for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b) {
     // Condensation needs the element matrix even for a residual alone.
     const bool condense = condensation_ && !condensation_->empty();
     dispatch(tech_, mesh_.blocks[b].type, [&]<CellType TU, CellType TP>() {
       eqs.resize(NavierStokesElement<TU, TP>::N);
-      loop<TU, TP>(b, kp, s, nullptr, K != nullptr || condense,
+      loop<TU, TP>(b, kp, s, nullptr, static_cast<bool>(K) || condense,
                    [&](int c, std::span<const int> gd, double* Re, double* Ke) {
                      const int n = static_cast<int>(gd.size());
-                     if (condense) condensation_->condense(b, c, n, Ke, Re, K != nullptr);
+                     if (condense) condensation_->condense(b, c, n, Ke, Re, static_cast<bool>(K));
                      for (int i = 0; i < n; ++i) eqs[i] = dofs_.equation(gd[i]);
-                     if (K) K->add(eqs, Ke);
-                     if (r)
-                       for (int i = 0; i < n; ++i)
-                         if (eqs[i] >= 0) (*r)[eqs[i]] += Re[i];
+                     if (K) K.add_square(eqs, Ke);
+                     for (int i = 0; i < n; ++i)
+                       if (eqs[i] >= 0) r[eqs[i]] += Re[i];
                    });
     });
   }
@@ -364,7 +363,7 @@ void FluidAssembler::add_pressure_integrals(Eigen::VectorXd& w_all) const {
 template <CellType TF, int D>
 void FluidAssembler::traction_loop(const core::CellBlock& faces,
                                    const std::vector<core::Expression>& value, double t,
-                                   Eigen::VectorXd* r_eq, Eigen::VectorXd* r_all) const {
+                                   double* r_eq, double* r_all) const {
   using F = TractionFace<TF, D>;
   const core::Tabulation& tab = face_tabs_.at(TF);
   const int nq = tab.num_points;
@@ -386,16 +385,16 @@ void FluidAssembler::traction_loop(const core::CellBlock& faces,
     for (int a = 0; a < F::NF; ++a)
       for (int i = 0; i < D; ++i) {
         const int g = dofs_.dof(0, nodes[a], i);
-        if (r_all) (*r_all)[g] += R[a * D + i];
+        if (r_all) r_all[g] += R[a * D + i];
         const int e = dofs_.equation(g);
-        if (r_eq && e >= 0) (*r_eq)[e] += R[a * D + i];
+        if (r_eq && e >= 0) r_eq[e] += R[a * D + i];
       }
   }
 }
 
 void FluidAssembler::add_traction(const core::CellBlock& faces,
                                   const std::vector<core::Expression>& value, double t,
-                                  Eigen::VectorXd* r_eq, Eigen::VectorXd* r_all) const {
+                                  double* r_eq, double* r_all) const {
   dispatch_face(faces.type,
                 [&]<CellType TF, int D>() { traction_loop<TF, D>(faces, value, t, r_eq, r_all); });
 }

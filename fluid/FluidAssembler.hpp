@@ -6,8 +6,8 @@
 // Calling order:
 //   FluidAssembler as(mesh, dofs, technology, quadrature_degree);   // tabulations built here
 //   as.set_condensation(&sc);                             // optional (StaticCondensation.hpp)
-//   as.assemble(params, state, &K, &r);                   // free equations only (Newton)
-//   as.add_traction(face_set, h, t, &r, nullptr);         // Neumann data
+//   as.assemble(params, state, K, r);                     // free equations only (Newton)
+//   as.add_traction(face_set, h, t, r.data(), nullptr);   // Neumann data
 //   as.cell_residuals(params, state, cells, r_all);       // all DOFs (reaction forces)
 //   as.cell_jacobians(...), as.cell_shape_derivatives(...) // monolithic coupling
 //
@@ -22,6 +22,7 @@
 #include "core/expr/Expression.hpp"
 #include "core/fem/DofMap.hpp"
 #include "core/fem/ShapeFunctions.hpp"
+#include "core/la/MatrixBlock.hpp"
 #include "core/la/SparseMatrix.hpp"
 #include "core/mesh/Mesh.hpp"
 #include "fluid/CellBlocks.hpp"
@@ -50,17 +51,17 @@ class FluidAssembler {
   FluidAssembler(const core::Mesh& mesh, const core::DofMap& dofs, ElementTechnology tech,
                  int quadrature_degree);
 
-  // K over free equations (pattern from core::build_pattern), r over free equations. Either
-  // may be null. Both are added to (zero them first).
-  void assemble(const KernelParams& kp, const State& s, core::SparseMatrix* K,
-                Eigen::VectorXd* r) const;
+  // K over free equations (pattern from core::build_pattern; the field's matrix or its block
+  // of a global one; empty: residual only), r over free equations. Both are added to.
+  void assemble(const KernelParams& kp, const State& s, const core::MatrixBlock& K,
+                Eigen::Ref<Eigen::VectorXd> r) const;
   // Element residuals of the listed cells (block, cell), added into r_all indexed by global DOF.
   void cell_residuals(const KernelParams& kp, const State& s,
                       const std::vector<std::pair<int, int>>& cells, Eigen::VectorXd& r_all) const;
   // -(v, h) over the faces; h = value (D expressions of x, y, z, t) at time t. Into r_eq (by
-  // equation) and/or r_all (by global DOF).
+  // equation) and/or r_all (by global DOF); either may be null.
   void add_traction(const core::CellBlock& faces, const std::vector<core::Expression>& value,
-                    double t, Eigen::VectorXd* r_eq, Eigen::VectorXd* r_all) const;
+                    double t, double* r_eq, double* r_all) const;
 
   // Integral of div u_h over the mesh, i.e. the net outflow of the discrete velocity in x.
   double divergence_integral(const Eigen::VectorXd& x) const;
@@ -103,7 +104,7 @@ class FluidAssembler {
                   CellBlocks& out) const;
   template <core::CellType TF, int D>
   void traction_loop(const core::CellBlock& faces, const std::vector<core::Expression>& value,
-                     double t, Eigen::VectorXd* r_eq, Eigen::VectorXd* r_all) const;
+                     double t, double* r_eq, double* r_all) const;
 };
 
 }  // namespace fsci::fluid

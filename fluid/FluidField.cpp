@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "core/fem/Assembler.hpp"
 #include "core/io/XdmfWriter.hpp"
@@ -124,14 +125,16 @@ FluidField::FluidField(FluidConfig config) : cfg_(std::move(config)) {
   free_dofs_.assign(dofs_.num_equations(), -1);
   for (int d = 0; d < dofs_.num_dofs(); ++d)
     if (dofs_.equation(d) >= 0) free_dofs_[dofs_.equation(d)] = d;
-  for (int n = 0; n < mesh.num_nodes(); ++n) {
-    for (int i = 0; i < dim; ++i) {
-      const int d = dofs_.dof(0, n, i);
-      if (d >= 0 && dofs_.equation(d) >= 0) vel_eqs_.push_back(dofs_.equation(d));
-    }
-    const int d = dofs_.dof(1, n, 0);
-    if (d >= 0 && dofs_.equation(d) >= 0) p_eqs_.push_back(dofs_.equation(d));
+  dofs_.define_index_set("velocity", dofs_.field_dofs(0));
+  dofs_.define_index_set("pressure", dofs_.field_dofs(1));
+  {
+    std::vector<int> bc;
+    for (const auto& b : bc_dofs_) bc.push_back(b.dof);
+    dofs_.define_index_set("dirichlet", std::move(bc));
   }
+  vel_eqs_ = dofs_.index_set_equations("velocity");
+  p_eqs_ = dofs_.index_set_equations("pressure");
+  J_.set_label("fluid Jacobian");
   core::build_pattern(mesh, dofs_, J_);
 
   // The assembler integrates over the current configuration (ALE: the moved copy).
@@ -298,20 +301,31 @@ void FluidField::prepare_step(double t_new, double dt) {
 }
 
 void FluidField::evaluate(Eigen::VectorXd& r, core::SparseMatrix* J) {
+  r.resize(dofs_.num_equations());
+  if (J) J->set_zero();
+  evaluate(Eigen::Ref<Eigen::VectorXd>(r), core::MatrixBlock::of(J));
+}
+
+void FluidField::evaluate(Eigen::Ref<Eigen::VectorXd> r, const core::MatrixBlock& J) {
+  const int neq = dofs_.num_equations();
+  if (r.size() != neq || (J && (J.rows() != neq || J.cols() != neq)))
+    throw std::logic_error("FluidField::evaluate: the target has the wrong size (" +
+                           std::to_string(r.size()) + " residual rows, " +
+                           std::to_string(J ? J.rows() : 0) + " matrix rows) for " +
+                           std::to_string(neq) + " equations");
   KernelParams kp = kp_;
   kp.newton = cfg_.linearization == Linearization::newton && picard_left_ == 0;
   kp.convection = !stokes_mode_;
-  r.setZero(dofs_.num_equations());
-  if (J) J->set_zero();
+  r.setZero();
   FluidAssembler::State s;
   s.x = &x_;
   s.hist = has_hist_ ? &hist_ : nullptr;
   s.grid_velocity = ale() ? &grid_velocity_ : nullptr;
   s.time = t_new_;
   s.body = cfg_.body_force.empty() ? nullptr : &cfg_.body_force;
-  assembler_->assemble(kp, s, J, &r);
+  assembler_->assemble(kp, s, J, r);
   for (const auto& tr : cfg_.traction)
-    assembler_->add_traction(*current_mesh().find_face_set(tr.boundary), tr.value, t_new_, &r,
+    assembler_->add_traction(*current_mesh().find_face_set(tr.boundary), tr.value, t_new_, r.data(),
                              nullptr);
   // Compatible continuity equations of an enclosed flow (see the header).
   if (pressure_weights_.size() > 0)
@@ -428,7 +442,7 @@ void FluidField::reaction_residual(const std::vector<std::pair<int, int>>& cells
   assembler_->cell_residuals(kp_, s, cells, r_all);
   for (const auto& tr : cfg_.traction)
     assembler_->add_traction(*current_mesh().find_face_set(tr.boundary), tr.value, t_new_, nullptr,
-                             &r_all);
+                             r_all.data());
 }
 
 namespace {
@@ -524,32 +538,6 @@ void FluidField::monitor(std::map<std::string, double>& row) const {
   }
   for (size_t k = 0; k < cfg_.points.size(); ++k) row[cfg_.points[k].name] = point_values_[k];
   row["fluid_iterations"] = last_iterations_;
-}
-
-FluidField::Blocks FluidField::jacobian_blocks() const {
-  const int ne = dofs_.num_equations();
-  std::vector<int> which(ne, 0), local(ne, 0);
-  for (size_t k = 0; k < vel_eqs_.size(); ++k) which[vel_eqs_[k]] = 0, local[vel_eqs_[k]] = k;
-  for (size_t k = 0; k < p_eqs_.size(); ++k) which[p_eqs_[k]] = 1, local[p_eqs_[k]] = k;
-  using T = Eigen::Triplet<double>;
-  std::vector<T> t[4];
-  const auto& A = J_.eigen();
-  for (int c = 0; c < A.outerSize(); ++c)
-    for (core::SparseMatrixType::InnerIterator it(A, c); it; ++it) {
-      const int r = static_cast<int>(it.row());
-      t[which[r] * 2 + which[c]].emplace_back(local[r], local[c], it.value());
-    }
-  const int nu = static_cast<int>(vel_eqs_.size()), np = static_cast<int>(p_eqs_.size());
-  Blocks b;
-  b.uu.resize(nu, nu);
-  b.up.resize(nu, np);
-  b.pu.resize(np, nu);
-  b.pp.resize(np, np);
-  b.uu.setFromTriplets(t[0].begin(), t[0].end());
-  b.up.setFromTriplets(t[1].begin(), t[1].end());
-  b.pu.setFromTriplets(t[2].begin(), t[2].end());
-  b.pp.setFromTriplets(t[3].begin(), t[3].end());
-  return b;
 }
 
 }  // namespace fsci::fluid

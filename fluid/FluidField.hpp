@@ -45,10 +45,12 @@
 // velocity DOFs (with the time term, body force and tractions of the step), whose sum is the
 // force monitor of the same boundary.
 //
-// Monolithic access: the residual and Jacobian over free equations (evaluate()), the Jacobian
-// split into velocity and pressure blocks A_uu, A_up, A_pu, A_pp (jacobian_blocks()), and for
-// the monolithic FSI coupling the interface's element blocks, the shape derivatives and the
-// mesh motion (FluidFieldMonolithic.cpp; coupling/monolithic/Monolithic.hpp).
+// Monolithic access: the residual and Jacobian over free equations, written into the target
+// evaluate() is given (the field's own jacobian(), or its block of a global core::BlockMatrix);
+// the velocity and pressure equations are index sets of the DOF map ("velocity", "pressure",
+// also "dirichlet"), what a block preconditioner splits the fluid block by. For the monolithic
+// FSI coupling also the interface's element blocks, the shape derivatives and the mesh motion
+// (FluidFieldMonolithic.cpp; coupling/monolithic/Monolithic.hpp).
 //
 // ALE (`mesh_motion: ale`, fluid/ale/MeshMotion.hpp): solve_step() first moves the interface
 // nodes to the given positions and the interior by the mesh motion, checks every cell (an
@@ -63,6 +65,7 @@
 
 #include "core/fem/DofMap.hpp"
 #include "core/field/Field.hpp"
+#include "core/la/MatrixBlock.hpp"
 #include "core/la/SparseMatrix.hpp"
 #include "core/nonlinear/NewtonSolver.hpp"
 #include "fluid/CellBlocks.hpp"
@@ -110,17 +113,19 @@ class FluidField : public core::Field {
   const Eigen::VectorXd& state() const { return x_; }  // all DOFs, current iterate
   void set_state(const Eigen::VectorXd& x) { x_ = x; }
   double time() const { return t_new_; }
-  // Residual (and Jacobian if J) over free equations at the current iterate, as Newton sees it.
+  // Residual over the free equations at the current iterate into r (overwritten; size
+  // num_equations()) and, unless J is empty, the Jacobian ADDED into J: the field's own
+  // jacobian() or its block of a global matrix whose pattern contains jacobian()'s (the
+  // matrix's owner zeroes it).
+  void evaluate(Eigen::Ref<Eigen::VectorXd> r, const core::MatrixBlock& J);
+  // The field's own system (as Newton sees it): r resized, J zeroed first.
   void evaluate(Eigen::VectorXd& r, core::SparseMatrix* J);
+  int num_equations() const { return dofs_.num_equations(); }
   core::SparseMatrix& jacobian() { return J_; }
   // Kernel parameters of the current step (tests may switch tau_convective off).
   KernelParams& kernel_parameters() { return kp_; }
-  struct Blocks {
-    core::SparseMatrixType uu, up, pu, pp;
-  };
-  // The last assembled Jacobian split by the velocity / pressure equations (with static
-  // condensation: of the condensed system, without the cell-centre velocities).
-  Blocks jacobian_blocks() const;
+  // Equations of the velocity and pressure DOFs (with static condensation: without the
+  // cell-centre velocities), sorted.
   const std::vector<int>& velocity_equations() const { return vel_eqs_; }
   const std::vector<int>& pressure_equations() const { return p_eqs_; }
   // Nodal fields (pressure interpolated to the non-vertex nodes for Taylor-Hood).
@@ -150,7 +155,6 @@ class FluidField : public core::Field {
   // interface (-interface_forces()) and the element blocks below, and applies increments.
   // Throws std::invalid_argument with the reason when this configuration cannot be coupled so.
   void check_monolithic() const;
-  int num_equations() const { return dofs_.num_equations(); }
   // Global DOFs of the interface velocities, entry k * dim + i for interface node k, and
   // whether each takes the coupling's velocity (0 where a dirichlet entry owns the DOF).
   std::vector<int> interface_dofs() const;

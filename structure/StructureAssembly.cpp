@@ -30,7 +30,7 @@ struct LoopContext {
   const core::DofMap& dofs;
   const Eigen::VectorXd& d;
   Eigen::VectorXd& f;
-  core::SparseMatrix* K;
+  const core::MatrixBlock& K;
   double k_scale;
   const Eigen::VectorXd* pred_dd;  // tangent predictor: prescribed increments, or null
   Eigen::VectorXd* pred_y;         // ... and K_fc dd_c accumulated here
@@ -66,13 +66,13 @@ void element_loop(const core::CellBlock& cells, const LoopContext& ctx, Eval&& e
           if (eq[i] >= 0) (*ctx.pred_y)[gd[i]] += Ke(i, j) * dd;
       }
     }
-    ctx.K->add_square<ND>(eq.data(), Ke.data());
+    ctx.K.add_square<ND>(eq.data(), Ke.data());
   }
 }
 
 }  // namespace
 
-void StructureField::assemble_state_forces(Eigen::VectorXd& f, core::SparseMatrix* K,
+void StructureField::assemble_state_forces(Eigen::VectorXd& f, const core::MatrixBlock& K,
                                            double k_scale) {
   const LoopContext ctx{dofs_, d_, f, K, k_scale, predictor_dd_, predictor_y_};
   for (const Block& b : blocks_) {

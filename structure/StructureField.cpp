@@ -2,6 +2,7 @@
 // with their tabulations, loads, pattern, mass, solvers) and the step cycle.
 #include "structure/StructureField.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -96,6 +97,13 @@ void StructureField::build_mesh_and_dofs() {
     surface_ = core::make_interface_surface(mesh_, sets, tags);
     interface_nodes_ = surface_.nodes;
   }
+  // Index sets for block solvers and the monolithic coupling.
+  dofs_.define_index_set("dirichlet", dofs_.constrained_dofs());
+  std::vector<int> interface = dofs_.node_dofs(interface_nodes_, 0), interior;
+  for (int d : dofs_.free_dofs())
+    if (!std::binary_search(interface.begin(), interface.end(), d)) interior.push_back(d);
+  dofs_.define_index_set("interface", std::move(interface));
+  dofs_.define_index_set("interior", std::move(interior));
 }
 
 std::vector<int> StructureField::boundary_nodes(const BoundaryRef& b) const {
@@ -182,7 +190,7 @@ bool StructureField::symmetric_tangent() const {
   return contributions_.symmetric();
 }
 
-void StructureField::build_pattern() {
+bool StructureField::build_pattern() {
   core::SparsityBuilder builder(dofs_.num_equations());
   std::vector<int> g, e;
   for (const auto& b : blocks_) {
@@ -197,8 +205,10 @@ void StructureField::build_pattern() {
     }
   }
   if (!contributions_.empty()) contributions_.extend_pattern(builder, newton_context());
-  builder.build(K_);
+  K_.set_label("structure tangent");
+  const bool changed = builder.build(K_);
   K_.set_symmetric(symmetric_tangent());
+  if (!changed) return false;
   // The mass restricted to the free equations, on the tangent's pattern (same value order).
   M_eq_.set_pattern(K_.eigen());
   const auto& M = M_all_.eigen();
@@ -210,6 +220,7 @@ void StructureField::build_pattern() {
       if (er >= 0) M_eq_.add_entry(er, ec, it.value());
     }
   }
+  return true;
 }
 
 void StructureField::add_contribution(std::shared_ptr<core::NewtonContribution> c) {
@@ -265,7 +276,7 @@ void StructureField::set_state(const Eigen::VectorXd& d, const Eigen::VectorXd& 
   a_.setZero();
   assemble_dead_loads(t_, fext_);
   fstate_.setZero();
-  assemble_state_forces(fstate_, nullptr, 1.0);
+  assemble_state_forces(fstate_, core::MatrixBlock(), 1.0);
   // Statics needs f(d_0) only as a start value; an inverted initial state (e.g. boundary
   // values not ramped from zero) is reported by the first Newton solve instead.
   if (cfg_.dynamic && !inverted_message_.empty())
@@ -525,17 +536,38 @@ void StructureField::reject_step() {
   step_prepared_ = false;
 }
 
-void StructureField::evaluate(Eigen::VectorXd& r, core::SparseMatrix* J) {
+bool StructureField::update_pattern() {
+  if (contributions_.empty()) return false;
+  // The contributions see the velocity of the current displacement.
   if (cfg_.dynamic) alpha_.update(dt_, d_, dn_, vn_, an_, v_, a_);
-  if (J && !contributions_.empty() && contributions_.needs_new_pattern(newton_context())) {
-    build_pattern();
-    if (J != &K_) J->set_pattern(K_.eigen());
+  return contributions_.needs_new_pattern(newton_context()) && build_pattern();
+}
+
+void StructureField::evaluate(Eigen::VectorXd& r, core::SparseMatrix* J) {
+  if (J) {
+    if (update_pattern() && J != &K_) J->set_pattern(K_.eigen());
+    if (J->nonzeros() != K_.nonzeros())
+      throw std::logic_error("StructureField::evaluate: the tangent must carry the field's pattern");
   }
-  if (J && J->nonzeros() != K_.nonzeros())
-    throw std::logic_error("StructureField::evaluate: the tangent must carry the field's pattern");
+  r.resize(dofs_.num_equations());
+  if (J) J->set_zero();
+  evaluate(Eigen::Ref<Eigen::VectorXd>(r), core::MatrixBlock::of(J));
+}
+
+void StructureField::evaluate(Eigen::Ref<Eigen::VectorXd> r, const core::MatrixBlock& J) {
+  const int neq = dofs_.num_equations();
+  if (r.size() != neq || (J && (J.rows() != neq || J.cols() != neq)))
+    throw std::logic_error("StructureField::evaluate: the target has the wrong size (" +
+                           std::to_string(r.size()) + " residual rows, " +
+                           std::to_string(J ? J.rows() : 0) + " matrix rows) for " +
+                           std::to_string(neq) + " equations");
+  if (J && !J.whole() && !contributions_.empty())
+    throw std::logic_error(
+        "StructureField::evaluate: Newton contributions need the field's own tangent, not a "
+        "block of a larger matrix");
+  if (cfg_.dynamic) alpha_.update(dt_, d_, dn_, vn_, an_, v_, a_);
   const double cK = cfg_.dynamic ? alpha_.stiffness_weight() : 1.0;
   fstate_.setZero();
-  if (J) J->set_zero();
   inverted_message_.clear();
   assemble_state_forces(fstate_, J, cK);
   if (cfg_.dynamic) {
@@ -543,18 +575,13 @@ void StructureField::evaluate(Eigen::VectorXd& r, core::SparseMatrix* J) {
     work_ = (1.0 - am) * a_ + am * an_;
     R_.noalias() = M_all_.eigen() * work_;
     R_ += cK * (fstate_ - fext_ - fcoup_) + af * (fstate_n_ - fext_n_ - fcoup_n_);
-    if (J) {
-      Eigen::Map<Eigen::VectorXd> kv(J->values(), J->nonzeros());
-      kv += alpha_.mass_weight(dt_) *
-            Eigen::Map<const Eigen::VectorXd>(M_eq_.eigen().valuePtr(), M_eq_.nonzeros());
-    }
+    if (J) mass_map_.add(M_eq_.values(), M_eq_, alpha_.mass_weight(dt_), J);
   } else {
     R_ = fstate_ - fext_ - fcoup_;
   }
   // The contributions see the complete residual and tangent (J is symmetric so far exactly
   // when symmetric_tangent() says so).
-  if (!contributions_.empty()) contributions_.evaluate(newton_context(), R_, J);
-  r.resize(dofs_.num_equations());
+  if (!contributions_.empty()) contributions_.evaluate(newton_context(), R_, J.matrix());
   for (int dof = 0; dof < dofs_.num_dofs(); ++dof) {
     const int eq = dofs_.equation(dof);
     if (eq >= 0) r[eq] = R_[dof];

@@ -15,11 +15,15 @@
 //   commit_step() | reject_step()
 //   monitor(row), write_output(t)
 // Monolithic coupling instead calls, inside its own Newton loop, set_interface_forces(),
-// evaluate(r, &A_dd) and apply_increment(dx); the residual's derivative with respect to the
-// interface forces is -interface_force_weight() on the interface DOFs.
+// update_pattern() (true: rebuild the global pattern from tangent()), evaluate(r, A_dd) with r
+// the structure's segment of the global residual and A_dd its block of the global matrix
+// (core::BlockMatrix::block), and apply_increment(dx); the residual's derivative with respect to
+// the interface forces is -interface_force_weight() on the interface DOFs. The DOF map names
+// the index sets "dirichlet", "interface" and "interior" (free DOFs off the interface).
 // Contributions are registered with add_contribution() before the first step; the field runs
 // the ContributionSet loops (begin_step in prepare_step, evaluate after its own assembly,
-// recover in apply_increment, commit/reject/save/load with the step).
+// recover in apply_increment, commit/reject/save/load with the step). They need the field's own
+// tangent (they combine its rows): a field with contributions evaluates into tangent() only.
 //
 // Residual over the free equations (all vectors over all DOFs, restricted at the end):
 //   statics:   R = f(d) - f_ext(t) - f_Gamma                                       + R_c
@@ -38,6 +42,7 @@
 #include "core/fem/ShapeFunctions.hpp"
 #include "core/field/Field.hpp"
 #include "core/la/LinearSolver.hpp"
+#include "core/la/MatrixBlock.hpp"
 #include "core/la/SparseMatrix.hpp"
 #include "core/mesh/Mesh.hpp"
 #include "core/mesh/PointLocator.hpp"
@@ -116,7 +121,16 @@ class StructureField final : public core::Field {
   // ---- monolithic access: residual and tangent A_dd at the current state ----
   int num_equations() const { return dofs_.num_equations(); }
   core::SparseMatrix& tangent() { return K_; }  // the field's pattern, for reuse
+  // Residual over the free equations into r (overwritten; size num_equations()) and, unless
+  // A_dd is empty, the tangent ADDED into A_dd: the field's own matrix or its block of a global
+  // one, whose pattern contains tangent()'s (the matrix's owner zeroes it).
+  void evaluate(Eigen::Ref<Eigen::VectorXd> r, const core::MatrixBlock& A_dd);
+  // The field's own system (its Newton loop): r resized, A_dd zeroed first. With A_dd ==
+  // &tangent() a pending pattern change of a contribution is applied first.
   void evaluate(Eigen::VectorXd& r, core::SparseMatrix* A_dd);
+  // Rebuilds tangent()'s pattern if a contribution asks for it; true if the pattern changed (a
+  // monolithic owner then rebuilds its global pattern before assembling).
+  bool update_pattern();
   void apply_increment(const Eigen::VectorXd& dx, double scale = 1.0);
   bool symmetric_tangent() const;
 
@@ -167,6 +181,7 @@ class StructureField final : public core::Field {
   GeneralizedAlpha alpha_;
 
   core::SparseMatrix K_, M_eq_, M_all_;
+  core::SubmatrixMap mass_map_;  // M_eq_ into the evaluate() target
   std::unique_ptr<core::NewtonSolver> newton_;
   std::unique_ptr<NewtonAdapter> adapter_;
   core::NewtonResult newton_result_;
@@ -195,7 +210,7 @@ class StructureField final : public core::Field {
   void build_mesh_and_dofs();
   void build_blocks();
   void build_loads();
-  void build_pattern();
+  bool build_pattern();  // true if the pattern changed
   void initialize_state();
   void apply_dirichlet(double t);
   // Returns false when no prescribed value changes over the step (nothing done).
@@ -204,7 +219,7 @@ class StructureField final : public core::Field {
   // of the last converged step's final Newton iteration (no assembly, no factorization).
   void load_predictor();
   // assembly (StructureAssembly.cpp)
-  void assemble_state_forces(Eigen::VectorXd& f, core::SparseMatrix* K, double k_scale);
+  void assemble_state_forces(Eigen::VectorXd& f, const core::MatrixBlock& K, double k_scale);
   void assemble_dead_loads(double t, Eigen::VectorXd& f) const;
   void assemble_mass();
   void consistent_acceleration();

@@ -1,5 +1,6 @@
 #include "core/fem/DofMap.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace fsci::core {
@@ -35,6 +36,7 @@ void DofMap::distribute(const Mesh& mesh) {
     }
   }
   num_dofs_ = next;
+  index_sets_.clear();
   constrained_.assign(num_dofs_, 0);
   number_equations();
 }
@@ -50,6 +52,71 @@ void DofMap::number_equations() {
     if (!constrained_[d]) equation_[d] = e++;
   num_equations_ = e;
   ++numbering_version_;
+}
+
+std::vector<int> DofMap::field_dofs(int field) const {
+  std::vector<int> out;
+  for (int n = 0; n < num_nodes_; ++n) {
+    const int base = first_[static_cast<size_t>(n) * fields_.size() + field];
+    if (base < 0) continue;
+    for (int c = 0; c < fields_[field].components; ++c) out.push_back(base + c);
+  }
+  return out;
+}
+
+std::vector<int> DofMap::constrained_dofs() const {
+  std::vector<int> out;
+  for (int d = 0; d < num_dofs_; ++d)
+    if (constrained_[d]) out.push_back(d);
+  return out;
+}
+
+std::vector<int> DofMap::free_dofs() const {
+  std::vector<int> out;
+  out.reserve(num_equations_);
+  for (int d = 0; d < num_dofs_; ++d)
+    if (equation_[d] >= 0) out.push_back(d);
+  return out;
+}
+
+std::vector<int> DofMap::node_dofs(std::span<const int> nodes, int field) const {
+  std::vector<int> out;
+  for (int n : nodes)
+    for (int f = 0; f < num_fields(); ++f) {
+      if (field >= 0 && f != field) continue;
+      const int base = first_[static_cast<size_t>(n) * fields_.size() + f];
+      if (base < 0) continue;
+      for (int c = 0; c < fields_[f].components; ++c) out.push_back(base + c);
+    }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<int> DofMap::equations_of(std::span<const int> dofs) const {
+  std::vector<int> out;
+  out.reserve(dofs.size());
+  for (int d : dofs)
+    if (d >= 0 && equation_[d] >= 0) out.push_back(equation_[d]);
+  return out;
+}
+
+void DofMap::define_index_set(const std::string& name, std::vector<int> dofs) {
+  std::sort(dofs.begin(), dofs.end());
+  dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
+  if (!dofs.empty() && (dofs.front() < 0 || dofs.back() >= num_dofs_))
+    throw std::invalid_argument("DofMap: index set '" + name + "' has DOFs out of range");
+  index_sets_[name] = std::move(dofs);
+}
+
+bool DofMap::has_index_set(const std::string& name) const {
+  return index_sets_.count(name) != 0;
+}
+
+const std::vector<int>& DofMap::index_set(const std::string& name) const {
+  const auto it = index_sets_.find(name);
+  if (it == index_sets_.end()) throw std::invalid_argument("DofMap: no index set '" + name + "'");
+  return it->second;
 }
 
 int DofMap::cell_field_nodes(CellType type, int field) const {

@@ -10,6 +10,13 @@
 //
 // Element-local ordering (what kernels see): for each field in order, for each cell node that
 // carries the field (in cell node order), for each component.
+//
+// Index sets: the field-wise sets the block solvers and the monolithic coupling ask for (the
+// DOFs of one field, e.g. velocity and pressure; the constrained ones; those on given nodes) are
+// computed from the numbering; a field may also name sets of its own ("interface", "interior",
+// "dirichlet") with define_index_set(). Named sets hold global DOFs, so they stay valid across
+// number_equations(); distribute() clears them (a new numbering).
+#include <map>
 #include <span>
 #include <string>
 #include <vector>
@@ -56,6 +63,23 @@ class DofMap {
   // Number of times number_equations() ran; patterns remember the value they were built for.
   int numbering_version() const { return numbering_version_; }
 
+  // ---- index sets (sorted global DOFs unless said otherwise) ----
+  std::vector<int> field_dofs(int field) const;
+  std::vector<int> constrained_dofs() const;
+  std::vector<int> free_dofs() const;  // equation e -> its DOF is free_dofs()[e]
+  // DOFs on the given nodes, of one field or (field = -1) of all.
+  std::vector<int> node_dofs(std::span<const int> nodes, int field = -1) const;
+  // Equations of the given DOFs, constrained ones dropped, in the given order.
+  std::vector<int> equations_of(std::span<const int> dofs) const;
+  // The equations of one field (e.g. the velocity or pressure rows of a fluid system).
+  std::vector<int> field_equations(int field) const { return equations_of(field_dofs(field)); }
+  void define_index_set(const std::string& name, std::vector<int> dofs);  // sorts, dedupes
+  bool has_index_set(const std::string& name) const;
+  const std::vector<int>& index_set(const std::string& name) const;  // throws if absent
+  std::vector<int> index_set_equations(const std::string& name) const {
+    return equations_of(index_set(name));
+  }
+
   // Global DOFs of one cell in element-local order; returns the count written.
   int cell_dofs(std::span<const int> cell_nodes, CellType type, int* out) const;
   int cell_num_dofs(CellType type) const;
@@ -69,6 +93,7 @@ class DofMap {
   std::vector<int> first_;  // [node*num_fields + field] -> first dof or -1
   std::vector<char> constrained_;
   std::vector<int> equation_;
+  std::map<std::string, std::vector<int>> index_sets_;
 };
 
 }  // namespace fsci::core

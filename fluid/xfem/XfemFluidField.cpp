@@ -226,7 +226,7 @@ void XfemFluidField::evaluate(Eigen::VectorXd& r, core::SparseMatrix* J) {
   s.body = cfg_.fluid.body_force.empty() ? nullptr : &cfg_.fluid.body_force;
   assembler_->assemble(kp, s, J, &r);
   for (const auto& tr : cfg_.fluid.traction)
-    boundary_->add_traction(*cfg_.fluid.mesh.find_face_set(tr.boundary), tr.value, t_new_, &r,
+    boundary_->add_traction(*cfg_.fluid.mesh.find_face_set(tr.boundary), tr.value, t_new_, r.data(),
                             nullptr);
 }
 

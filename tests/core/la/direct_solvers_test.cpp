@@ -55,8 +55,8 @@ TEST_P(GeneralDirectSolver, SolvesAdvectionDiffusionToRoundOff) {
   EXPECT_LT(test::relative_residual(A, x, b), 1e-10);
 }
 
-// Values change, the pattern does not: one analysis. A rebuilt pattern (same structure, new
-// id) and a different size each need a new one.
+// Values change, the pattern does not: one analysis. A pattern rebuilt with the same structure
+// keeps its id (no new analysis); a different size needs a new one.
 TEST_P(DirectSolver, ReusesSymbolicAnalysisWhilePatternHolds) {
   const int m = 12;
   SparseMatrix A;
@@ -74,11 +74,11 @@ TEST_P(DirectSolver, ReusesSymbolicAnalysisWhilePatternHolds) {
   }
   const auto old_id = A.pattern_id();
   test::laplacian(A, m, 1.0);
-  ASSERT_NE(A.pattern_id(), old_id);
+  ASSERT_EQ(A.pattern_id(), old_id);
   s->factorize(A);
   s->solve(b, x);
   EXPECT_LT(test::relative_residual(A, x, b), 1e-10);
-  EXPECT_EQ(s->stats().symbolic_count, 2);
+  EXPECT_EQ(s->stats().symbolic_count, 1);
 
   SparseMatrix B;
   test::laplacian(B, m + 3);
@@ -87,7 +87,7 @@ TEST_P(DirectSolver, ReusesSymbolicAnalysisWhilePatternHolds) {
   s->solve(bb, x);
   EXPECT_EQ(x.size(), B.rows());
   EXPECT_LT(test::relative_residual(B, x, bb), 1e-10);
-  EXPECT_EQ(s->stats().symbolic_count, 3);
+  EXPECT_EQ(s->stats().symbolic_count, 2);
   EXPECT_EQ(s->stats().numeric_count, 6);
 }
 

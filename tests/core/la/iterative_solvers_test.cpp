@@ -86,10 +86,17 @@ TEST_P(KrylovSolver, ReusesPatternAnalysisWhilePatternHolds) {
   }
   EXPECT_EQ(s->stats().symbolic_count, 1);
   EXPECT_EQ(s->stats().numeric_count, 3);
+  // The same pattern rebuilt keeps its id: no new analysis; another size needs one.
   test::laplacian(A, m);
   s->factorize(A);
   s->solve(b, x);
   EXPECT_LE(test::relative_residual(A, x, b), 1e-10);
+  EXPECT_EQ(s->stats().symbolic_count, 1);
+  test::laplacian(A, m + 1);
+  const Eigen::VectorXd b2 = test::random_vector(A.rows());
+  s->factorize(A);
+  s->solve(b2, x);
+  EXPECT_LE(test::relative_residual(A, x, b2), 1e-10);
   EXPECT_EQ(s->stats().symbolic_count, 2);
 }
 

@@ -10,7 +10,10 @@
 // = (0.3, -0.6) for both forms.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "../FluidTestUtil.hpp"
+#include "core/la/BlockSystem.hpp"
 
 namespace fsci::fluid {
 namespace {
@@ -69,33 +72,46 @@ TEST(Poiseuille, StabilizedQuad9Exact) {
   check("laplacian", "stabilized", "quad9", 1e-10);
 }
 
-// The monolithic blocks are the Jacobian split by velocity and pressure equations.
-TEST(Blocks, SplitReassemblesTheJacobian) {
+// The fluid assembled into its block of a monolithic system (behind another block) equals its
+// own residual and Jacobian entry for entry; the velocity and pressure index sets partition the
+// equations, and PSPG fills the pressure-pressure block.
+TEST(Blocks, FluidBlockOfAGlobalSystemEqualsItsOwnJacobian) {
   FluidField f(test::parse(config("laplacian", "stabilized", "quad4"), 2));
   ASSERT_TRUE(test::solve_once(f).converged);
   Eigen::VectorXd r;
   f.evaluate(r, &f.jacobian());
-  const auto b = f.jacobian_blocks();
+  const int n = f.num_equations();
+  core::BlockLayout L;
+  L.add("other", 7);
+  L.add("fluid", n);
+  core::BlockMatrix A(L);
+  core::SparseMatrix other;
+  core::SparsityBuilder ob(7);
+  for (int i = 0; i < 7; ++i) ob.add_entry(i, i);
+  ob.build(other);
+  A.add_pattern("other", "other", other);
+  A.add_pattern("fluid", "fluid", f.jacobian());
+  A.build_pattern();
+  core::BlockVector R(L);
+  A.set_zero();
+  f.evaluate(R.block("fluid"), A.block("fluid", "fluid"));
+  EXPECT_EQ((R.block("fluid") - r).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(R.block("other").cwiseAbs().maxCoeff(), 0.0);
+  const core::SparseMatrixType Jf = A.extract(1, 1);
+  EXPECT_EQ((Jf - f.jacobian().eigen()).norm(), 0.0);
+  EXPECT_EQ(Jf.nonZeros(), f.jacobian().nonzeros());
   const auto& ve = f.velocity_equations();
   const auto& pe = f.pressure_equations();
-  EXPECT_EQ(ve.size() + pe.size(), static_cast<size_t>(f.dofs().num_equations()));
-  const Eigen::MatrixXd J = Eigen::MatrixXd(f.jacobian().eigen());
-  const Eigen::MatrixXd uu(b.uu), up(b.up), pu(b.pu), pp(b.pp);
-  double err = 0;
-  for (size_t i = 0; i < ve.size(); ++i) {
-    for (size_t j = 0; j < ve.size(); ++j)
-      err = std::max(err, std::abs(uu(i, j) - J(ve[i], ve[j])));
-    for (size_t j = 0; j < pe.size(); ++j)
-      err = std::max(err, std::abs(up(i, j) - J(ve[i], pe[j])));
-  }
-  for (size_t i = 0; i < pe.size(); ++i) {
-    for (size_t j = 0; j < ve.size(); ++j)
-      err = std::max(err, std::abs(pu(i, j) - J(pe[i], ve[j])));
-    for (size_t j = 0; j < pe.size(); ++j)
-      err = std::max(err, std::abs(pp(i, j) - J(pe[i], pe[j])));
-  }
-  EXPECT_EQ(err, 0.0);
-  EXPECT_GT(pp.norm(), 0.0);  // PSPG gives a nonzero A_pp
+  EXPECT_EQ(ve.size() + pe.size(), static_cast<size_t>(n));
+  std::vector<int> all(ve);
+  all.insert(all.end(), pe.begin(), pe.end());
+  std::sort(all.begin(), all.end());
+  for (int e = 0; e < n; ++e) ASSERT_EQ(all[e], e);
+  const Eigen::MatrixXd J(f.jacobian().eigen());
+  double pp = 0;
+  for (int i : pe)
+    for (int j : pe) pp += std::abs(J(i, j));
+  EXPECT_GT(pp, 0.0);  // PSPG gives a nonzero A_pp
 }
 
 }  // namespace

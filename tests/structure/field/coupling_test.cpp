@@ -188,6 +188,10 @@ class TieSprings final : public core::NewtonContribution {
   // "Changed" in the first two evaluations (as an active set that moves twice).
   bool discrete_state_changed() const override { return evaluations <= 2; }
   bool needs_new_pattern(const core::NewtonContext&) override { return want_rebuild; }
+  void add_pair(std::array<int, 2> p, double k) {
+    pairs_.push_back(p);
+    k_.push_back(k);
+  }
   int pattern_calls = 0, evaluations = 0;
   bool want_rebuild = false;
 
@@ -228,7 +232,9 @@ TEST(StructureCoupling, ContributionTiesTwoBodies) {
   f.add_contribution(springs);
   EXPECT_EQ(f.tangent().nonzeros(), nnz_before + 2 * static_cast<int64_t>(pairs.size()));
   EXPECT_EQ(springs->pattern_calls, 1);
-  // Ask for a new pattern (as contact does when pairs change): rebuilt at the next evaluation.
+  // Ask for a new pattern (as contact does when pairs may have changed): rebuilt at the next
+  // evaluation; the same pairs give the same pattern, so its id and the solver's symbolic
+  // analysis stay.
   springs->want_rebuild = true;
   const auto id_before = f.tangent().pattern_id();
   f.prepare_step(1.0, 1.0);
@@ -240,13 +246,25 @@ TEST(StructureCoupling, ContributionTiesTwoBodies) {
   EXPECT_EQ(springs->evaluations, 3);
   EXPECT_EQ(f.last_newton().state_changed, (std::vector<char>{1, 1, 0}));
   EXPECT_EQ(springs->pattern_calls, 2);
-  EXPECT_NE(f.tangent().pattern_id(), id_before);
+  EXPECT_EQ(f.tangent().pattern_id(), id_before);
+  EXPECT_EQ(f.linear_solver().stats().symbolic_count, 1);
   // Series: bar a (sigma L / E), springs (sigma / k), bar b (sigma L / E).
   const double expected = 2 * sigma * L / E + sigma / k;
   for (int nb : f.boundary_nodes({1, "xmax", true}))
     EXPECT_NEAR(f.displacement()[f.dof(nb, 0)], expected, 1e-12 * expected);
   EXPECT_EQ(f.num_bodies(), 2);
   EXPECT_EQ(f.node_offset(1), 4 * (ny + 1));
+  f.commit_step();
+  // A pair that changes the pattern (a spring between two nodes not yet coupled): new id, one
+  // more symbolic analysis.
+  const int na = f.boundary_nodes({0, "xmax", true}).front();
+  const int nb = f.boundary_nodes({1, "xmin", true}).back();
+  springs->add_pair({na, nb}, 1e-3);
+  springs->want_rebuild = true;
+  f.prepare_step(2.0, 1.0);
+  ASSERT_TRUE(f.solve().converged);
+  EXPECT_NE(f.tangent().pattern_id(), id_before);
+  EXPECT_EQ(f.linear_solver().stats().symbolic_count, 2);
 }
 
 }  // namespace
