@@ -4,7 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/fem/Assembler.hpp"
+#include "core/fem/CellDispatch.hpp"
+#include "core/fem/CellLoop.hpp"
 #include "core/fem/Quadrature.hpp"
 #include "fluid/NavierStokesElement.hpp"
 #include "fluid/StaticCondensation.hpp"
@@ -36,66 +37,28 @@ bool supports_cell_type(ElementTechnology tech, CellType t, std::string* why) {
 
 namespace {
 
+// The fluid's cells: equal order on every Lagrange type but the serendipity ones; Taylor-Hood
+// on the quadratic types with the linear pressure cell; faces of both.
+inline constexpr core::CellTypes<CellType::tri3, CellType::tri6, CellType::quad4, CellType::quad9,
+                                 CellType::tet4, CellType::tet10, CellType::hex8, CellType::hex27>
+    equal_order_types{};
+inline constexpr core::CellTypes<CellType::tri6, CellType::quad9, CellType::tet10, CellType::hex27>
+    taylor_hood_types{};
+inline constexpr core::CellTypes<CellType::line2, CellType::line3, CellType::tri3, CellType::tri6,
+                                 CellType::quad4, CellType::quad9>
+    fluid_face_types{};
+
 // Calls f.template operator()<TU, TP>() for the (technology, cell type) pair.
 template <class F>
 void dispatch(ElementTechnology tech, CellType t, F&& f) {
-  if (tech == ElementTechnology::taylor_hood) {
-    switch (t) {
-      case CellType::tri6:
-        return f.template operator()<CellType::tri6, CellType::tri3>();
-      case CellType::quad9:
-        return f.template operator()<CellType::quad9, CellType::quad4>();
-      case CellType::tet10:
-        return f.template operator()<CellType::tet10, CellType::tet4>();
-      case CellType::hex27:
-        return f.template operator()<CellType::hex27, CellType::hex8>();
-      default:
-        break;
-    }
-  } else {
-    switch (t) {
-      case CellType::tri3:
-        return f.template operator()<CellType::tri3, CellType::tri3>();
-      case CellType::tri6:
-        return f.template operator()<CellType::tri6, CellType::tri6>();
-      case CellType::quad4:
-        return f.template operator()<CellType::quad4, CellType::quad4>();
-      case CellType::quad9:
-        return f.template operator()<CellType::quad9, CellType::quad9>();
-      case CellType::tet4:
-        return f.template operator()<CellType::tet4, CellType::tet4>();
-      case CellType::tet10:
-        return f.template operator()<CellType::tet10, CellType::tet10>();
-      case CellType::hex8:
-        return f.template operator()<CellType::hex8, CellType::hex8>();
-      case CellType::hex27:
-        return f.template operator()<CellType::hex27, CellType::hex27>();
-      default:
-        break;
-    }
-  }
-  throw std::invalid_argument("fluid: unsupported cell type " + std::string(core::cell_name(t)));
-}
-
-template <class F>
-void dispatch_face(CellType t, F&& f) {
-  switch (t) {
-    case CellType::line2:
-      return f.template operator()<CellType::line2, 2>();
-    case CellType::line3:
-      return f.template operator()<CellType::line3, 2>();
-    case CellType::tri3:
-      return f.template operator()<CellType::tri3, 3>();
-    case CellType::tri6:
-      return f.template operator()<CellType::tri6, 3>();
-    case CellType::quad4:
-      return f.template operator()<CellType::quad4, 3>();
-    case CellType::quad9:
-      return f.template operator()<CellType::quad9, 3>();
-    default:
-      break;
-  }
-  throw std::invalid_argument("fluid: unsupported face type " + std::string(core::cell_name(t)));
+  if (tech == ElementTechnology::taylor_hood)
+    core::dispatch_cell(
+        taylor_hood_types, t,
+        [&]<CellType TU>() { f.template operator()<TU, core::linear_cell_type(TU)>(); },
+        "fluid (taylor-hood)");
+  else
+    core::dispatch_cell(
+        equal_order_types, t, [&]<CellType TU>() { f.template operator()<TU, TU>(); }, "fluid");
 }
 
 }  // namespace
@@ -120,88 +83,79 @@ FluidAssembler::FluidAssembler(const core::Mesh& mesh, const core::DofMap& dofs,
   }
 }
 
-template <CellType TU, CellType TP, class Sink>
+template <CellType TU, CellType TP, class Post>
 void FluidAssembler::loop(int block, const KernelParams& kp, const State& s,
-                          const std::vector<int>* cells, bool with_matrix, Sink&& sink) const {
+                          std::span<const int> subset, const core::CellTarget& target,
+                          Post&& post) const {
   using E = NavierStokesElement<TU, TP>;
   constexpr int D = E::D;
-  const core::CellBlock& blk = mesh_.blocks[block];
   const BlockTab& tab = tabs_[block];
   const int nq = tab.u.num_points;
   std::vector<double> body(s.body ? static_cast<size_t>(nq) * D : 0);
-  std::vector<double> R(E::N), K(with_matrix ? E::N * E::N : 0);
-  int gd[E::N];
-  double X[E::NU * D], u[E::NV], p[E::NP], h[E::NV], w[E::NV];
+  core::CellSource src(mesh_.blocks[block], dofs_, mesh_.coords.data());
+  src.states = {s.x, s.hist, s.grid_velocity};
+  src.subset = subset;
   typename E::Data data;
-  data.X = X;
-  data.u = u;
-  data.p = p;
-  data.hist = s.hist ? h : nullptr;
-  data.w = s.grid_velocity ? w : nullptr;
   data.body = s.body ? body.data() : nullptr;
-  const int ncells = cells ? static_cast<int>(cells->size()) : blk.num_cells();
-  for (int ci = 0; ci < ncells; ++ci) {
-    const int c = cells ? (*cells)[ci] : ci;
-    auto nodes = blk.cell(c);
-    dofs_.cell_dofs(nodes, TU, gd);
-    for (int a = 0; a < E::NU; ++a)
-      for (int i = 0; i < D; ++i) X[a * D + i] = mesh_.node(nodes[a])[i];
-    for (int k = 0; k < E::NV; ++k) u[k] = (*s.x)[gd[k]];
-    for (int k = 0; k < E::NP; ++k) p[k] = (*s.x)[gd[E::NV + k]];
-    if (s.hist)
-      for (int k = 0; k < E::NV; ++k) h[k] = (*s.hist)[gd[k]];
-    if (s.grid_velocity)
-      for (int k = 0; k < E::NV; ++k) w[k] = (*s.grid_velocity)[gd[k]];
+  auto kernel = [&](const auto& cell, const BlockTab& t, double* R, double* K) {
+    // Velocity then pressure DOFs (DofMap element order); the history's and the grid
+    // velocity's velocity entries.
+    data.X = cell.X;
+    data.u = cell.values[0];
+    data.p = cell.values[0] + E::NV;
+    data.hist = s.hist ? cell.values[1] : nullptr;
+    data.w = s.grid_velocity ? cell.values[2] : nullptr;
     if (s.body) {
       for (int q = 0; q < nq; ++q) {
         double xq[3] = {0, 0, 0};
-        const double* Nq = tab.u.values(q);
+        const double* Nq = t.u.values(q);
         for (int a = 0; a < E::NU; ++a)
-          for (int i = 0; i < D; ++i) xq[i] += Nq[a] * X[a * D + i];
+          for (int i = 0; i < D; ++i) xq[i] += Nq[a] * cell.X[a * D + i];
         for (int i = 0; i < D; ++i) body[q * D + i] = (*s.body)[i](xq, s.time);
       }
     }
-    std::fill(R.begin(), R.end(), 0.0);
-    if (with_matrix) std::fill(K.begin(), K.end(), 0.0);
-    E::evaluate(kp, tab.u, tab.p, data, R.data(), with_matrix ? K.data() : nullptr);
-    sink(c, std::span<const int>(gd, E::N), R.data(), with_matrix ? K.data() : nullptr);
-  }
+    E::evaluate(kp, t.u, t.p, data, R, K);
+    post(cell, R, K);
+  };
+  core::cell_loop<TU, D, E::N>(src, core::uniform_rule(tab), kernel, target);
 }
 
 void FluidAssembler::assemble(const KernelParams& kp, const State& s, const core::MatrixBlock& K,
                               Eigen::Ref<Eigen::VectorXd> r) const {
-  std::vector<int> eqs;
+  // Condensation needs the element matrix even for a residual alone.
+  const bool condense = condensation_ && !condensation_->empty();
+  core::CellTarget target(K, core::ScatterBy::equation, r.data(), core::ScatterBy::equation);
+  target.element_matrix = condense;
   for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b) {
-    // Condensation needs the element matrix even for a residual alone.
-    const bool condense = condensation_ && !condensation_->empty();
     dispatch(tech_, mesh_.blocks[b].type, [&]<CellType TU, CellType TP>() {
-      eqs.resize(NavierStokesElement<TU, TP>::N);
-      loop<TU, TP>(b, kp, s, nullptr, static_cast<bool>(K) || condense,
-                   [&](int c, std::span<const int> gd, double* Re, double* Ke) {
-                     const int n = static_cast<int>(gd.size());
-                     if (condense) condensation_->condense(b, c, n, Ke, Re, static_cast<bool>(K));
-                     for (int i = 0; i < n; ++i) eqs[i] = dofs_.equation(gd[i]);
-                     if (K) K.add_square(eqs, Ke);
-                     for (int i = 0; i < n; ++i)
-                       if (eqs[i] >= 0) r[eqs[i]] += Re[i];
-                   });
+      constexpr int n = NavierStokesElement<TU, TP>::N;
+      loop<TU, TP>(b, kp, s, {}, target, [&](const auto& cell, double* Re, double* Ke) {
+        if (condense) condensation_->condense(b, cell.index, n, Ke, Re, static_cast<bool>(K));
+      });
     });
   }
 }
 
+namespace {
+
+std::vector<int> cells_of_block(const std::vector<std::pair<int, int>>& cells, int b) {
+  std::vector<int> list;
+  for (const auto& [cb, c] : cells)
+    if (cb == b) list.push_back(c);
+  return list;
+}
+
+}  // namespace
+
 void FluidAssembler::cell_residuals(const KernelParams& kp, const State& s,
                                     const std::vector<std::pair<int, int>>& cells,
                                     Eigen::VectorXd& r_all) const {
+  const auto target = core::CellTarget::vector_only(r_all.data(), core::ScatterBy::dof);
   for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b) {
-    std::vector<int> list;
-    for (const auto& [cb, c] : cells)
-      if (cb == b) list.push_back(c);
+    const std::vector<int> list = cells_of_block(cells, b);
     if (list.empty()) continue;
     dispatch(tech_, mesh_.blocks[b].type, [&]<CellType TU, CellType TP>() {
-      loop<TU, TP>(b, kp, s, &list, false,
-                   [&](int, std::span<const int> gd, const double* Re, const double*) {
-                     for (size_t i = 0; i < gd.size(); ++i) r_all[gd[i]] += Re[i];
-                   });
+      loop<TU, TP>(b, kp, s, list, target, [](const auto&, double*, double*) {});
     });
   }
 }
@@ -209,17 +163,18 @@ void FluidAssembler::cell_residuals(const KernelParams& kp, const State& s,
 void FluidAssembler::cell_jacobians(const KernelParams& kp, const State& s,
                                     const std::vector<std::pair<int, int>>& cells,
                                     CellBlocks& out) const {
+  // Nothing is scattered: the element matrices are recorded with their global DOFs.
+  core::CellTarget target;
+  target.element_matrix = true;
   for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b) {
-    std::vector<int> list;
-    for (const auto& [cb, c] : cells)
-      if (cb == b) list.push_back(c);
+    const std::vector<int> list = cells_of_block(cells, b);
     if (list.empty()) continue;
     dispatch(tech_, mesh_.blocks[b].type, [&]<CellType TU, CellType TP>() {
-      loop<TU, TP>(b, kp, s, &list, true,
-                   [&](int, std::span<const int> gd, const double*, const double* Ke) {
-                     double* v = out.append(gd, gd);
-                     std::copy(Ke, Ke + gd.size() * gd.size(), v);
-                   });
+      constexpr int n = NavierStokesElement<TU, TP>::N;
+      loop<TU, TP>(b, kp, s, list, target, [&](const auto& cell, double*, double* Ke) {
+        const std::span<const int> gd(cell.dofs, n);
+        std::copy(Ke, Ke + n * n, out.append(gd, gd));
+      });
     });
   }
 }
@@ -237,49 +192,40 @@ void FluidAssembler::shape_loop(int block, const KernelParams& kp, const State& 
   using E = NavierStokesElement<TU, TP>;
   constexpr int D = E::D;
   constexpr int C = E::NU * D;
-  const core::CellBlock& blk = mesh_.blocks[block];
   const BlockTab& tab = tabs_[block];
   const int nq = tab.u.num_points;
   std::vector<double> body(s.body ? static_cast<size_t>(nq) * D : 0);
-  double Rp[E::N], Rm[E::N];
-  int gd[E::N], cols[C];
-  double X[E::NU * D], u[E::NV], p[E::NP], h[E::NV], w[E::NV];
-  typename E::Data data;
-  data.X = X;
-  data.u = u;
-  data.p = p;
-  data.hist = s.hist ? h : nullptr;
-  data.w = s.grid_velocity ? w : nullptr;
-  data.body = s.body ? body.data() : nullptr;
-  auto fill_body = [&] {
-    if (!s.body) return;
-    for (int q = 0; q < nq; ++q) {
-      double xq[3] = {0, 0, 0};
-      const double* Nq = tab.u.values(q);
-      for (int a = 0; a < E::NU; ++a)
-        for (int i = 0; i < D; ++i) xq[i] += Nq[a] * X[a * D + i];
-      for (int i = 0; i < D; ++i) body[q * D + i] = (*s.body)[i](xq, s.time);
-    }
-  };
-  auto residual = [&](double* R) {
-    fill_body();
-    std::fill(R, R + E::N, 0.0);
-    E::evaluate(kp, tab.u, tab.p, data, R, nullptr);
-  };
-  for (int c = 0; c < blk.num_cells(); ++c) {
-    auto nodes = blk.cell(c);
-    dofs_.cell_dofs(nodes, TU, gd);
-    for (int a = 0; a < E::NU; ++a)
-      for (int i = 0; i < D; ++i) {
-        X[a * D + i] = mesh_.node(nodes[a])[i];
-        cols[a * D + i] = nodes[a] * D + i;
+  core::CellSource src(mesh_.blocks[block], dofs_, mesh_.coords.data());
+  src.states = {s.x, s.hist, s.grid_velocity};
+  // The kernel perturbs copies of the coordinates and the grid velocity (central differences of
+  // the element residual); nothing is scattered, the blocks are recorded.
+  auto kernel = [&](const auto& cell, const BlockTab& t, double*, double*) {
+    double X[E::NU * D], w[E::NV], Rp[E::N], Rm[E::N];
+    int cols[C];
+    std::copy(cell.X, cell.X + C, X);
+    if (s.grid_velocity) std::copy(cell.values[2], cell.values[2] + E::NV, w);
+    typename E::Data data;
+    data.X = X;
+    data.u = cell.values[0];
+    data.p = cell.values[0] + E::NV;
+    data.hist = s.hist ? cell.values[1] : nullptr;
+    data.w = s.grid_velocity ? w : nullptr;
+    data.body = s.body ? body.data() : nullptr;
+    auto residual = [&](double* R) {
+      if (s.body) {
+        for (int q = 0; q < nq; ++q) {
+          double xq[3] = {0, 0, 0};
+          const double* Nq = t.u.values(q);
+          for (int a = 0; a < E::NU; ++a)
+            for (int i = 0; i < D; ++i) xq[i] += Nq[a] * X[a * D + i];
+          for (int i = 0; i < D; ++i) body[q * D + i] = (*s.body)[i](xq, s.time);
+        }
       }
-    for (int k = 0; k < E::NV; ++k) u[k] = (*s.x)[gd[k]];
-    for (int k = 0; k < E::NP; ++k) p[k] = (*s.x)[gd[E::NV + k]];
-    if (s.hist)
-      for (int k = 0; k < E::NV; ++k) h[k] = (*s.hist)[gd[k]];
-    if (s.grid_velocity)
-      for (int k = 0; k < E::NV; ++k) w[k] = (*s.grid_velocity)[gd[k]];
+      std::fill(R, R + E::N, 0.0);
+      E::evaluate(kp, t.u, t.p, data, R, nullptr);
+    };
+    for (int a = 0; a < E::NU; ++a)
+      for (int i = 0; i < D; ++i) cols[a * D + i] = cell.nodes[a] * D + i;
     double size = 0;
     for (int a = 1; a < E::NU; ++a) {
       double d2 = 0;
@@ -287,7 +233,7 @@ void FluidAssembler::shape_loop(int block, const KernelParams& kp, const State& 
       size = std::max(size, d2);
     }
     const double eps = 1e-6 * std::sqrt(size);
-    double* v = out.append(std::span<const int>(gd, E::N), std::span<const int>(cols, C));
+    double* v = out.append(std::span<const int>(cell.dofs, E::N), std::span<const int>(cols, C));
     // Velocity DOF a * D + i of the element belongs to node a, component i (DofMap's
     // element order), like the coordinate X[a * D + i].
     for (int j = 0; j < C; ++j) {
@@ -302,7 +248,8 @@ void FluidAssembler::shape_loop(int block, const KernelParams& kp, const State& 
       if (s.grid_velocity) w[j] = w0;
       for (int r = 0; r < E::N; ++r) v[r * C + j] = (Rp[r] - Rm[r]) / (2 * eps);
     }
-  }
+  };
+  core::cell_loop<TU, D, E::N>(src, core::uniform_rule(tab), kernel, core::CellTarget{});
 }
 
 double FluidAssembler::divergence_integral(const Eigen::VectorXd& x) const {
@@ -311,51 +258,44 @@ double FluidAssembler::divergence_integral(const Eigen::VectorXd& x) const {
     dispatch(tech_, mesh_.blocks[b].type, [&]<CellType TU, CellType TP>() {
       using E = NavierStokesElement<TU, TP>;
       constexpr int D = E::D;
-      const core::CellBlock& blk = mesh_.blocks[b];
-      const core::Tabulation& tab = tabs_[b].u;
-      int gd[E::N];
-      double X[E::NU * D], dN[E::NU][D];
-      for (int c = 0; c < blk.num_cells(); ++c) {
-        auto nodes = blk.cell(c);
-        dofs_.cell_dofs(nodes, TU, gd);
-        for (int a = 0; a < E::NU; ++a)
-          for (int i = 0; i < D; ++i) X[a * D + i] = mesh_.node(nodes[a])[i];
+      core::CellSource src(mesh_.blocks[b], dofs_, mesh_.coords.data());
+      src.states[0] = &x;
+      auto kernel = [&](const auto& cell, const BlockTab& t, double*, double*) {
+        const core::Tabulation& tab = t.u;
+        const double* u = cell.values[0];
+        double dN[E::NU][D];
         for (int q = 0; q < tab.num_points; ++q) {
           core::PointGeometry<D> g;
-          core::compute_jacobian<D>(E::NU, X, tab.gradients(q), g);
+          core::compute_jacobian<D>(E::NU, cell.X, tab.gradients(q), g);
           core::physical_gradients<D>(E::NU, tab.gradients(q), g, &dN[0][0]);
           double div = 0;
           for (int a = 0; a < E::NU; ++a)
-            for (int i = 0; i < D; ++i) div += dN[a][i] * x[gd[a * D + i]];
+            for (int i = 0; i < D; ++i) div += dN[a][i] * u[a * D + i];
           total += tab.weights[q] * g.detJ * div;
         }
-      }
+      };
+      core::cell_loop<TU, D, E::N>(src, core::uniform_rule(tabs_[b]), kernel, core::CellTarget{});
     });
   }
   return total;
 }
 
 void FluidAssembler::add_pressure_integrals(Eigen::VectorXd& w_all) const {
+  const auto target = core::CellTarget::vector_only(w_all.data(), core::ScatterBy::dof);
   for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b) {
     dispatch(tech_, mesh_.blocks[b].type, [&]<CellType TU, CellType TP>() {
       using E = NavierStokesElement<TU, TP>;
       constexpr int D = E::D;
-      const core::CellBlock& blk = mesh_.blocks[b];
-      const BlockTab& tab = tabs_[b];
-      int gd[E::N];
-      double X[E::NU * D];
-      for (int c = 0; c < blk.num_cells(); ++c) {
-        auto nodes = blk.cell(c);
-        dofs_.cell_dofs(nodes, TU, gd);
-        for (int a = 0; a < E::NU; ++a)
-          for (int i = 0; i < D; ++i) X[a * D + i] = mesh_.node(nodes[a])[i];
-        for (int q = 0; q < tab.u.num_points; ++q) {
+      const core::CellSource src(mesh_.blocks[b], dofs_, mesh_.coords.data());
+      auto kernel = [&](const auto& cell, const BlockTab& t, double* w, double*) {
+        for (int q = 0; q < t.u.num_points; ++q) {
           core::PointGeometry<D> g;
-          core::compute_jacobian<D>(E::NU, X, tab.u.gradients(q), g);
-          const double* P = tab.p.values(q);
-          for (int k = 0; k < E::NP; ++k) w_all[gd[E::NV + k]] += tab.u.weights[q] * g.detJ * P[k];
+          core::compute_jacobian<D>(E::NU, cell.X, t.u.gradients(q), g);
+          const double* P = t.p.values(q);
+          for (int k = 0; k < E::NP; ++k) w[E::NV + k] += t.u.weights[q] * g.detJ * P[k];
         }
-      }
+      };
+      core::cell_loop<TU, D, E::N>(src, core::uniform_rule(tabs_[b]), kernel, target);
     });
   }
 }
@@ -363,40 +303,42 @@ void FluidAssembler::add_pressure_integrals(Eigen::VectorXd& w_all) const {
 template <CellType TF, int D>
 void FluidAssembler::traction_loop(const core::CellBlock& faces,
                                    const std::vector<core::Expression>& value, double t,
-                                   double* r_eq, double* r_all) const {
+                                   const core::CellTarget& target) const {
   using F = TractionFace<TF, D>;
   const core::Tabulation& tab = face_tabs_.at(TF);
   const int nq = tab.num_points;
   std::vector<double> h(static_cast<size_t>(nq) * D);
-  double X[F::NF * D], R[F::NF * D];
-  for (int f = 0; f < faces.num_cells(); ++f) {
-    auto nodes = faces.cell(f);
-    for (int a = 0; a < F::NF; ++a)
-      for (int i = 0; i < D; ++i) X[a * D + i] = mesh_.node(nodes[a])[i];
+  // The velocity DOFs of the face's nodes, node-major (a * D + i) as TractionFace orders them.
+  core::CellSource src(faces, dofs_, mesh_.coords.data());
+  src.field = 0;
+  auto kernel = [&](const auto& cell, const core::Tabulation& rule, double* R, double*) {
     for (int q = 0; q < nq; ++q) {
       double xq[3] = {0, 0, 0};
-      const double* Nq = tab.values(q);
+      const double* Nq = rule.values(q);
       for (int a = 0; a < F::NF; ++a)
-        for (int i = 0; i < D; ++i) xq[i] += Nq[a] * X[a * D + i];
+        for (int i = 0; i < D; ++i) xq[i] += Nq[a] * cell.X[a * D + i];
       for (int i = 0; i < D; ++i) h[q * D + i] = value[i](xq, t);
     }
-    std::fill(R, R + F::NF * D, 0.0);
-    F::evaluate(tab, X, h.data(), R);
-    for (int a = 0; a < F::NF; ++a)
-      for (int i = 0; i < D; ++i) {
-        const int g = dofs_.dof(0, nodes[a], i);
-        if (r_all) r_all[g] += R[a * D + i];
-        const int e = dofs_.equation(g);
-        if (r_eq && e >= 0) r_eq[e] += R[a * D + i];
-      }
-  }
+    F::evaluate(rule, cell.X, h.data(), R);
+  };
+  core::cell_loop<TF, D, F::NF * D>(src, core::uniform_rule(tab), kernel, target);
 }
 
 void FluidAssembler::add_traction(const core::CellBlock& faces,
                                   const std::vector<core::Expression>& value, double t,
                                   double* r_eq, double* r_all) const {
-  dispatch_face(faces.type,
-                [&]<CellType TF, int D>() { traction_loop<TF, D>(faces, value, t, r_eq, r_all); });
+  core::dispatch_cell(
+      fluid_face_types, faces.type,
+      [&]<CellType TF>() {
+        constexpr int D = core::cell_dim(TF) + 1;
+        if (r_eq)
+          traction_loop<TF, D>(faces, value, t,
+                               core::CellTarget::vector_only(r_eq, core::ScatterBy::equation));
+        if (r_all)
+          traction_loop<TF, D>(faces, value, t,
+                               core::CellTarget::vector_only(r_all, core::ScatterBy::dof));
+      },
+      "fluid (faces)");
 }
 
 }  // namespace fsci::fluid

@@ -1,7 +1,8 @@
 #pragma once
-// The element loops of the fluid field: gathers element values from the global state, calls
-// the stateless kernels (NavierStokesElement, TractionFace) with cached tabulations and
-// scatters the results. It owns no state of the flow: the field passes the state each time.
+// The fluid's kernels in the generic cell loop (core/fem/CellLoop.hpp): the stateless kernels
+// (NavierStokesElement, TractionFace) with tabulations cached per block, the cell loop gathering
+// element values from the global state and scattering the results. It owns no state of the flow:
+// the field passes the state each time.
 //
 // Calling order:
 //   FluidAssembler as(mesh, dofs, technology, quadrature_degree);   // tabulations built here
@@ -15,11 +16,13 @@
 // taylor-hood tri6/tri3, quad9/quad4, tet10/tet4, hex27/hex8.
 #include <Eigen/Dense>
 #include <map>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/expr/Expression.hpp"
+#include "core/fem/CellLoop.hpp"
 #include "core/fem/DofMap.hpp"
 #include "core/fem/ShapeFunctions.hpp"
 #include "core/la/MatrixBlock.hpp"
@@ -51,8 +54,9 @@ class FluidAssembler {
   FluidAssembler(const core::Mesh& mesh, const core::DofMap& dofs, ElementTechnology tech,
                  int quadrature_degree);
 
-  // K over free equations (pattern from core::build_pattern; the field's matrix or its block
-  // of a global one; empty: residual only), r over free equations. Both are added to.
+  // K over free equations (pattern from core::build_pattern, core/fem/CellPattern.hpp; the field's
+  // matrix or its block of a global one; empty: residual only), r over free equations. Both are
+  // added to.
   void assemble(const KernelParams& kp, const State& s, const core::MatrixBlock& K,
                 Eigen::Ref<Eigen::VectorXd> r) const;
   // Element residuals of the listed cells (block, cell), added into r_all indexed by global DOF.
@@ -96,15 +100,17 @@ class FluidAssembler {
   std::map<core::CellType, core::Tabulation> face_tabs_;  // per face cell type
   StaticCondensation* condensation_ = nullptr;
 
-  template <core::CellType TU, core::CellType TP, class Sink>
-  void loop(int block, const KernelParams& kp, const State& s, const std::vector<int>* cells,
-            bool with_matrix, Sink&& sink) const;
+  // The Navier-Stokes kernel of one block in the generic cell loop (subset empty: all cells);
+  // post(cell, Re, Ke) (the core::Cell: index, DOFs) runs between the kernel and the scatter into target.
+  template <core::CellType TU, core::CellType TP, class Post>
+  void loop(int block, const KernelParams& kp, const State& s, std::span<const int> subset,
+            const core::CellTarget& target, Post&& post) const;
   template <core::CellType TU, core::CellType TP>
   void shape_loop(int block, const KernelParams& kp, const State& s, double grid_factor,
                   CellBlocks& out) const;
   template <core::CellType TF, int D>
   void traction_loop(const core::CellBlock& faces, const std::vector<core::Expression>& value,
-                     double t, double* r_eq, double* r_all) const;
+                     double t, const core::CellTarget& target) const;
 };
 
 }  // namespace fsci::fluid

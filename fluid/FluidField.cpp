@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "core/fem/Assembler.hpp"
+#include "core/fem/CellPattern.hpp"
 #include "core/io/XdmfWriter.hpp"
 #include "core/log/Log.hpp"
 #include "core/mesh/PointLocator.hpp"

@@ -25,7 +25,7 @@ struct BodyConfig {
   core::Mesh mesh;
   MaterialParams material;
   Technology technology = Technology::standard;
-  int quadrature_degree = -1;  // -1: default per cell type (CellDispatch.hpp)
+  int quadrature_degree = -1;  // -1: default per cell type (elements/QuadratureDegrees.hpp)
   core::SourceLocation where;
 };
 

@@ -10,7 +10,7 @@
 #include "core/io/XdmfWriter.hpp"
 #include "core/log/Log.hpp"
 #include "structure/StructureFieldImpl.hpp"
-#include "structure/elements/CellDispatch.hpp"
+#include "structure/elements/QuadratureDegrees.hpp"
 
 namespace fsci::structure {
 
@@ -145,11 +145,6 @@ void StructureField::build_blocks() {
       if (b.tech == Technology::fbar)
         b.centroid = core::tabulate(b.type, std::vector<double>(dim_, 0.0),
                                     {core::cell_reference_volume(b.type)});
-      const int nn = cells.nodes_per_cell();
-      b.X.resize(static_cast<size_t>(cells.num_cells()) * nn * dim_);
-      for (int c = 0; c < cells.num_cells(); ++c)
-        gather_coordinates(mesh_, cells.cell(c), dim_,
-                           b.X.data() + static_cast<size_t>(c) * nn * dim_);
       blocks_.push_back(std::move(b));
     }
   }
@@ -166,11 +161,6 @@ void StructureField::build_loads() {
     if (sl.faces.num_cells() > 0) {
       const core::CellType ft = sl.faces.type;
       sl.tab = core::tabulate(ft, core::quadrature(ft, 2 * core::cell_order(ft)));
-      const int nn = sl.faces.nodes_per_cell();
-      sl.X.resize(static_cast<size_t>(sl.faces.num_cells()) * nn * dim_);
-      for (int f = 0; f < sl.faces.num_cells(); ++f)
-        gather_coordinates(mesh_, sl.faces.cell(f), dim_,
-                           sl.X.data() + static_cast<size_t>(f) * nn * dim_);
     }
     if (nc.type == NeumannType::follower_pressure) {
       follower_.push_back(std::move(sl));
@@ -192,18 +182,7 @@ bool StructureField::symmetric_tangent() const {
 
 bool StructureField::build_pattern() {
   core::SparsityBuilder builder(dofs_.num_equations());
-  std::vector<int> g, e;
-  for (const auto& b : blocks_) {
-    const core::CellBlock& cells = mesh_.blocks[b.mesh_block];
-    const int n = dofs_.cell_num_dofs(cells.type);
-    g.resize(n);
-    e.resize(n);
-    for (int c = 0; c < cells.num_cells(); ++c) {
-      dofs_.cell_dofs(cells.cell(c), cells.type, g.data());
-      for (int i = 0; i < n; ++i) e[i] = g[i] < 0 ? -1 : dofs_.equation(g[i]);
-      builder.add(e);
-    }
-  }
+  add_cell_couplings(builder, core::ScatterBy::equation);
   if (!contributions_.empty()) contributions_.extend_pattern(builder, newton_context());
   K_.set_label("structure tangent");
   const bool changed = builder.build(K_);
@@ -547,7 +526,8 @@ void StructureField::evaluate(Eigen::VectorXd& r, core::SparseMatrix* J) {
   if (J) {
     if (update_pattern() && J != &K_) J->set_pattern(K_.eigen());
     if (J->nonzeros() != K_.nonzeros())
-      throw std::logic_error("StructureField::evaluate: the tangent must carry the field's pattern");
+      throw std::logic_error(
+          "StructureField::evaluate: the tangent must carry the field's pattern");
   }
   r.resize(dofs_.num_equations());
   if (J) J->set_zero();

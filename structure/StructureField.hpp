@@ -38,6 +38,7 @@
 #include <string>
 #include <vector>
 
+#include "core/fem/CellPattern.hpp"
 #include "core/fem/DofMap.hpp"
 #include "core/fem/ShapeFunctions.hpp"
 #include "core/field/Field.hpp"
@@ -219,6 +220,8 @@ class StructureField final : public core::Field {
   // of the last converged step's final Newton iteration (no assembly, no factorization).
   void load_predictor();
   // assembly (StructureAssembly.cpp)
+  // The couplings of the field's cells (by equation: the tangent; by DOF: the mass).
+  void add_cell_couplings(core::SparsityBuilder& builder, core::ScatterBy by) const;
   void assemble_state_forces(Eigen::VectorXd& f, const core::MatrixBlock& K, double k_scale);
   void assemble_dead_loads(double t, Eigen::VectorXd& f) const;
   void assemble_mass();

@@ -20,7 +20,6 @@ struct StructureField::Block {
   core::Tabulation tab;       // stiffness rule
   core::Tabulation mass_tab;  // mass rule
   core::Tabulation centroid;  // F-bar: the reference centroid
-  std::vector<double> X;      // reference coordinates, nodes_per_cell * dim per cell
 };
 
 // Faces of one Neumann condition, in the combined node numbering.
@@ -28,7 +27,6 @@ struct StructureField::SurfaceLoad {
   const NeumannConfig* cfg = nullptr;
   core::CellBlock faces;
   core::Tabulation tab;
-  std::vector<double> X;  // reference coordinates per face
 };
 
 // The field seen as a Newton system.

@@ -131,8 +131,10 @@ void StructureField::write_output(double t) {
       for (const Block& b : blocks_) {
         const core::CellBlock& cells = mesh_.blocks[b.mesh_block];
         const int npc = cells.nodes_per_cell();
+        std::vector<double> Xc(static_cast<size_t>(npc) * dim_);
         for (int c = 0; c < cells.num_cells(); ++c, ++k) {
-          const double* X = b.X.data() + static_cast<size_t>(c) * npc * dim_;
+          gather_coordinates(mesh_, cells.cell(c), dim_, Xc.data());
+          const double* X = Xc.data();
           double vol = 0;
           for (int q = 0; q < b.mass_tab.num_points; ++q) {
             // 3 x 3 with a unit (2,2) entry in 2D, so det is the in-plane Jacobian.

@@ -18,7 +18,7 @@
 //     s.evaluate(R.block("structure"), A.block("structure", "structure"));   // fields add
 //     f.evaluate(R.block("fluid"), A.block("fluid", "fluid"));               // their blocks
 //     coupling terms through A.block("fluid", "structure").add(...)
-//     solver->set_blocks(L.index_sets()); solver->factorize(A.matrix()); solver->solve(R, dx)
+//     solver->factorize(A.matrix()); solver->solve(R.vector(), dx)   // one factorization
 //   dx.segment(L.offset(k), L.size(k)) is field k's increment.
 #include <Eigen/Dense>
 #include <optional>

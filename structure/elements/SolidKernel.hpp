@@ -89,6 +89,7 @@ inline Eigen::Matrix<double, D * D, D * D> expand_voigt(const VoigtMatrix<D>& C)
 template <core::CellType T, class Mat, Technology Tech = Technology::standard>
 struct SolidKernel {
   using Dims = CellDims<T>;
+  static constexpr core::CellType cell_type = T;
   static constexpr int D = Dims::D, NN = Dims::NN, ND = Dims::ND, D2 = D * D;
   using NodeMat = typename Dims::NodeMat;
   using Tensor = Tensor2<D>;

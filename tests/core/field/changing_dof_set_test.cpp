@@ -22,7 +22,8 @@
 #include <optional>
 #include <sstream>
 
-#include "core/fem/Assembler.hpp"
+#include "core/fem/CellLoop.hpp"
+#include "core/fem/Quadrature.hpp"
 #include "core/fem/ShapeFunctions.hpp"
 #include "core/field/DofSetChange.hpp"
 #include "core/field/Field.hpp"
@@ -87,34 +88,34 @@ class GrowingStrip final : public Field {
     K_.set_zero();
     Eigen::VectorXd b = Eigen::VectorXd::Zero(dofs_.num_equations());
     const CellBlock& cells = sub_.blocks[0];
-    assemble(
-        cells, dofs_,
-        [&](int c, std::span<const int> gd, ElementSystem& es) {
-          const auto nodes = cells.cell(c);
-          for (int q = 0; q < tab_.num_points; ++q) {
-            const double* N = tab_.values(q);
-            const double* dN = tab_.gradients(q);
-            double J[2][2] = {{0, 0}, {0, 0}};
-            for (int a = 0; a < 4; ++a)
-              for (int i = 0; i < 2; ++i)
-                for (int j = 0; j < 2; ++j) J[i][j] += sub_.node(nodes[a])[i] * dN[a * 2 + j];
-            const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
-            const double w = tab_.weights[q] * det;
-            double g[4][2];
-            for (int a = 0; a < 4; ++a) {
-              g[a][0] = (J[1][1] * dN[a * 2] - J[1][0] * dN[a * 2 + 1]) / det;
-              g[a][1] = (-J[0][1] * dN[a * 2] + J[0][0] * dN[a * 2 + 1]) / det;
-            }
-            double un = 0;
-            for (int a = 0; a < 4; ++a) un += N[a] * u_n_[gd[a]];
-            for (int a = 0; a < 4; ++a) {
-              es.r[a] += w * N[a] * (un / dt_ + 1.0);
-              for (int e = 0; e < 4; ++e)
-                es.K(a, e) += w * (N[a] * N[e] / dt_ + g[a][0] * g[e][0] + g[a][1] * g[e][1]);
-            }
-          }
-        },
-        &K_, &b);
+    CellSource src(cells, dofs_, sub_.coords.data());
+    src.states[0] = &u_n_;
+    auto kernel = [&](const Cell<4, 2, 4>& cell, const Tabulation& tab, double* re, double* ke) {
+      for (int q = 0; q < tab.num_points; ++q) {
+        const double* N = tab.values(q);
+        const double* dN = tab.gradients(q);
+        double J[2][2] = {{0, 0}, {0, 0}};
+        for (int a = 0; a < 4; ++a)
+          for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j) J[i][j] += cell.X[a * 2 + i] * dN[a * 2 + j];
+        const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+        const double w = tab.weights[q] * det;
+        double g[4][2];
+        for (int a = 0; a < 4; ++a) {
+          g[a][0] = (J[1][1] * dN[a * 2] - J[1][0] * dN[a * 2 + 1]) / det;
+          g[a][1] = (-J[0][1] * dN[a * 2] + J[0][0] * dN[a * 2 + 1]) / det;
+        }
+        double un = 0;
+        for (int a = 0; a < 4; ++a) un += N[a] * cell.values[0][a];
+        for (int a = 0; a < 4; ++a) {
+          re[a] += w * N[a] * (un / dt_ + 1.0);
+          for (int e = 0; e < 4; ++e)
+            ke[a * 4 + e] += w * (N[a] * N[e] / dt_ + g[a][0] * g[e][0] + g[a][1] * g[e][1]);
+        }
+      }
+    };
+    cell_loop<CellType::quad4, 2, 4>(src, uniform_rule(tab_), kernel,
+                                     CellTarget(MatrixBlock(K_), ScatterBy::equation, b.data()));
     Eigen::VectorXd x(dofs_.num_equations());
     solver_->factorize(K_);
     solver_->solve(b, x);

@@ -1,17 +1,18 @@
 // End-to-end proof of the core: -Laplace(u) = f on the unit square/cube with Dirichlet data on the
 // whole boundary, u = sin(pi x) sin(pi y) (sin(pi z)), on smoothly distorted (non-affine)
 // structured meshes, for every volume element type. Pipeline: make_structured_* -> DofMap
-// (boundary DOFs constrained, their values in the solution vector) -> build_pattern + assemble
-// with the small Poisson kernel below -> CHOLMOD -> L2 and H1-seminorm errors on three meshes.
-// Expected (a priori estimates for Lagrange elements of order p on shape-regular, asymptotically
-// affine meshes): L2 ~ h^(p+1), H1 ~ h^p; asserted within +-0.15 on the finest pair.
+// (boundary DOFs constrained, their values in the solution vector) -> build_pattern + the generic
+// cell loop with the small Poisson kernel below -> CHOLMOD -> L2 and H1-seminorm errors on three
+// meshes. Expected (a priori estimates for Lagrange elements of order p on shape-regular,
+// asymptotically affine meshes): L2 ~ h^(p+1), H1 ~ h^p; asserted within +-0.15 on the finest pair.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <numbers>
 
-#include "core/fem/Assembler.hpp"
+#include "core/fem/CellLoop.hpp"
+#include "core/fem/CellPattern.hpp"
 #include "core/fem/DofMap.hpp"
 #include "core/fem/Geometry.hpp"
 #include "core/fem/Quadrature.hpp"
@@ -95,37 +96,35 @@ Errors solve_poisson(int n) {
   // Kernel: r_a = int grad N_a . grad u_h - f N_a, K_ab = int grad N_a . grad N_b, with
   // f = D pi^2 u.
   const Tabulation tab = tabulate(T, quadrature(T, 2 * P + 2));
-  auto gather = [&](std::span<const int> nodes, double* X) {
-    for (int a = 0; a < NN; ++a)
-      for (int i = 0; i < D; ++i) X[a * D + i] = mesh.node(nodes[a])[i];
-  };
-  auto kernel = [&](int c, std::span<const int> gdofs, ElementSystem& es) {
-    double X[NN * D], dNdx[NN * D];
-    gather(block.cell(c), X);
-    Eigen::Matrix<double, NN, 1> ue;
-    for (int a = 0; a < NN; ++a) ue[a] = u[gdofs[a]];
+  // The generic cell loop gathers X and u_e and scatters by equation.
+  CellSource src(block, dofs, mesh.coords.data());
+  src.states[0] = &u;
+  auto kernel = [&](const Cell<NN, D, NN>& cell, const Tabulation& rule, double* re, double* ke) {
+    double dNdx[NN * D];
     PointGeometry<D> g;
-    for (int q = 0; q < tab.num_points; ++q) {
-      compute_jacobian<D>(NN, X, tab.gradients(q), g);
-      physical_gradients<D>(NN, tab.gradients(q), g, dNdx);
-      const double w = tab.weights[q] * g.detJ;
-      const double* N = tab.values(q);
+    for (int q = 0; q < rule.num_points; ++q) {
+      compute_jacobian<D>(NN, cell.X, rule.gradients(q), g);
+      physical_gradients<D>(NN, rule.gradients(q), g, dNdx);
+      const double w = rule.weights[q] * g.detJ;
+      const double* N = rule.values(q);
       Vec x = Vec::Zero();
       for (int a = 0; a < NN; ++a)
-        for (int i = 0; i < D; ++i) x[i] += N[a] * X[a * D + i];
+        for (int i = 0; i < D; ++i) x[i] += N[a] * cell.X[a * D + i];
       const double f = D * pi * pi * exact<D>(x);
       for (int a = 0; a < NN; ++a) {
-        es.r[a] -= w * f * N[a];
+        re[a] -= w * f * N[a];
         for (int b = 0; b < NN; ++b) {
           double k = 0;
           for (int i = 0; i < D; ++i) k += dNdx[a * D + i] * dNdx[b * D + i];
-          es.K(a, b) += w * k;
+          ke[a * NN + b] += w * k;
         }
       }
     }
-    es.r += es.K * ue;
+    for (int a = 0; a < NN; ++a)
+      for (int b = 0; b < NN; ++b) re[a] += ke[a * NN + b] * cell.values[0][b];
   };
-  assemble(block, dofs, kernel, &K, &r);
+  cell_loop<T, D, NN>(src, uniform_rule(tab), kernel,
+                      CellTarget(MatrixBlock(K), ScatterBy::equation, r.data()));
 
   // Linear problem: one Newton step from the lifted initial guess solves it.
   auto solver = make_linear_solver({.kind = LinearSolverKind::cholmod});
@@ -138,26 +137,26 @@ Errors solve_poisson(int n) {
   // Errors with a rule two degrees above the assembly rule.
   const Tabulation et = tabulate(T, quadrature(T, 2 * P + 4));
   Errors e;
-  for (int c = 0; c < block.num_cells(); ++c) {
-    double X[NN * D], dNdx[NN * D];
-    gather(block.cell(c), X);
+  auto errors = [&](const Cell<NN, D, NN>& cell, const Tabulation& rule, double*, double*) {
+    double dNdx[NN * D];
     PointGeometry<D> g;
-    for (int q = 0; q < et.num_points; ++q) {
-      compute_jacobian<D>(NN, X, et.gradients(q), g);
-      physical_gradients<D>(NN, et.gradients(q), g, dNdx);
-      const double* N = et.values(q);
+    for (int q = 0; q < rule.num_points; ++q) {
+      compute_jacobian<D>(NN, cell.X, rule.gradients(q), g);
+      physical_gradients<D>(NN, rule.gradients(q), g, dNdx);
+      const double* N = rule.values(q);
       Vec x = Vec::Zero(), gh = Vec::Zero();
       double uh = 0;
       for (int a = 0; a < NN; ++a) {
-        const double ua = u[dofs.dof(0, block.cell(c)[a], 0)];
+        const double ua = cell.values[0][a];
         uh += N[a] * ua;
-        for (int i = 0; i < D; ++i) x[i] += N[a] * X[a * D + i], gh[i] += dNdx[a * D + i] * ua;
+        for (int i = 0; i < D; ++i) x[i] += N[a] * cell.X[a * D + i], gh[i] += dNdx[a * D + i] * ua;
       }
-      const double w = et.weights[q] * g.detJ;
+      const double w = rule.weights[q] * g.detJ;
       e.l2 += w * std::pow(uh - exact<D>(x), 2);
       e.h1 += w * (gh - exact_grad<D>(x)).squaredNorm();
     }
-  }
+  };
+  cell_loop<T, D, NN>(src, uniform_rule(et), errors, CellTarget{});
   e.l2 = std::sqrt(e.l2), e.h1 = std::sqrt(e.h1);
   return e;
 }

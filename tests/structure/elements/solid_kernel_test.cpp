@@ -8,7 +8,7 @@
 
 #include "core/fem/Quadrature.hpp"
 #include "core/fem/ShapeFunctions.hpp"
-#include "structure/elements/CellDispatch.hpp"
+#include "structure/elements/QuadratureDegrees.hpp"
 #include "structure/elements/LoadKernels.hpp"
 #include "structure/elements/SolidKernel.hpp"
 #include "structure/materials/Material.hpp"

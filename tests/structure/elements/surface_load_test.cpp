@@ -6,10 +6,11 @@
 
 #include <random>
 
+#include "core/fem/CellDispatch.hpp"
 #include "core/fem/Quadrature.hpp"
 #include "core/fem/ShapeFunctions.hpp"
-#include "structure/elements/CellDispatch.hpp"
 #include "structure/elements/LoadKernels.hpp"
+#include "structure/elements/QuadratureDegrees.hpp"
 
 namespace fsci::structure {
 namespace {
@@ -92,7 +93,7 @@ void check_closed_surface() {
   for (int f = 0; f < core::cell_num_faces(T); ++f) {
     const CellType FT = core::cell_face_type(T, f);
     auto fn = core::cell_face_nodes(T, f);
-    dispatch_face_cell(FT, [&]<CellType F>() {
+    core::dispatch_cell(core::face_cell_types, FT, [&]<CellType F>() {
       using SK = SurfaceLoadKernel<F>;
       const auto tab = core::tabulate(F, core::quadrature(F, 2 * core::cell_order(F) + 2));
       std::vector<double> Xf(SK::ND), zero(SK::ND, 0.0), ff(SK::ND, 0.0);

@@ -11,8 +11,9 @@
 #include <numbers>
 
 #include "../support/TestSupport.hpp"
+#include "core/fem/CellDispatch.hpp"
 #include "core/fem/Quadrature.hpp"
-#include "structure/elements/CellDispatch.hpp"
+#include "structure/elements/QuadratureDegrees.hpp"
 
 namespace fsci::structure::test {
 
@@ -135,8 +136,8 @@ inline ErrorNorms solve_manufactured(core::CellType type, int n, int steps = 2) 
   ErrorNorms e;
   const Eigen::MatrixXd U = f.nodal(f.displacement());
   for (const auto& cells : f.mesh().blocks)
-    dispatch_volume_cell(
-        cells.type, [&]<core::CellType T>() { accumulate_errors<T>(f, cells, U, ms, 1.0, e); });
+    core::dispatch_cell(core::volume_cell_types, cells.type,
+                        [&]<core::CellType T>() { accumulate_errors<T>(f, cells, U, ms, 1.0, e); });
   e.l2 = std::sqrt(e.l2);
   e.h1 = std::sqrt(e.h1);
   return e;
