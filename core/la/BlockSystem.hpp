@@ -18,7 +18,8 @@
 //     s.evaluate(R.block("structure"), A.block("structure", "structure"));   // fields add
 //     f.evaluate(R.block("fluid"), A.block("fluid", "fluid"));               // their blocks
 //     coupling terms through A.block("fluid", "structure").add(...)
-//     solver->factorize(A.matrix()); solver->solve(R.vector(), dx)   // one factorization
+//     solver->factorize(A.matrix()); solver->solve(R.vector(), dx)   // one factorization, or
+//                                    // BlockKrylovSolver(L, params): block-preconditioned GMRES
 //   dx.segment(L.offset(k), L.size(k)) is field k's increment.
 #include <Eigen/Dense>
 #include <optional>
