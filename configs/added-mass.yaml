@@ -25,6 +25,13 @@
 # first step with exit code 2 and "coupling diverged ... added-mass effect"; Aitken and
 # IQN-ILS converge down to 0.1; the monolithic Newton takes 2 iterations per step at 1
 # (tests/coupling/monolithic/monolithic_test.cpp).
+#
+# The monolithic linear solve: one factorization of the whole block system (default), or
+# GMRES with a block preconditioner (coupling.monolithic.linear_solver: block-gauss-seidel or
+# block-jacobi; each field's block factorized on its own), the option for systems too large to
+# factorize at once. Both give the same Newton iterates (to the GMRES tolerance); at density
+# ratio 1 block Gauss-Seidel needs about 11 GMRES iterations per solve, block Jacobi about 18
+# (the monitor's linear_iterations column; asserted in the same test).
 scene: added-mass
 dimension: 2
 time: {end: 0.01, dt: 0.001}

@@ -95,6 +95,16 @@ CouplingParams parse_coupling(const core::ConfigNode& c) {
     p.newton_max_iterations =
         m->get_int("max_iterations", p.newton_max_iterations, core::Range::closed(1, 1000));
     p.newton_tolerance = m->get_number("tolerance", p.newton_tolerance, core::Range::positive());
+    p.linear_solver = word_to<MonolithicLinearSolver>(
+        *m, "linear_solver",
+        {{MonolithicLinearSolver::direct, "direct"},
+         {MonolithicLinearSolver::block_gauss_seidel, "block-gauss-seidel"},
+         {MonolithicLinearSolver::block_jacobi, "block-jacobi"}},
+        MonolithicLinearSolver::direct);
+    p.linear_tolerance =
+        m->get_number("linear_tolerance", p.linear_tolerance, core::Range{0.0, 1.0, true, true});
+    p.linear_max_iterations = m->get_int("linear_max_iterations", p.linear_max_iterations,
+                                         core::Range::closed(1, 100000));
   }
   return p;
 }

@@ -17,6 +17,11 @@ enum class CouplingAlgorithmKind { dirichlet_neumann, monolithic };
 // or parallel (both fields from the same iterate: Jacobi, as preCICE's parallel-implicit).
 enum class PartitionedScheme { serial, parallel };
 
+// The monolithic coupling's linear solve: one factorization of the whole block system (UMFPACK),
+// or GMRES preconditioned block by block (structure, fluid, mesh motion; each block factorized
+// on its own), Gauss-Seidel or Jacobi over the blocks (core/la/BlockKrylovSolver.hpp).
+enum class MonolithicLinearSolver { direct, block_gauss_seidel, block_jacobi };
+
 struct CouplingParams {
   CouplingAlgorithmKind algorithm = CouplingAlgorithmKind::dirichlet_neumann;
   PartitionedScheme scheme = PartitionedScheme::serial;
@@ -35,7 +40,10 @@ struct CouplingParams {
   bool shape_derivatives = true;
   int newton_max_iterations = 15;
   double newton_tolerance = 1e-8;  // relative residual of the coupled Newton
-  core::SourceLocation where;      // of the section, for errors found later
+  MonolithicLinearSolver linear_solver = MonolithicLinearSolver::direct;
+  double linear_tolerance = 1e-10;  // block GMRES: relative residual of each linear solve
+  int linear_max_iterations = 500;  // block GMRES
+  core::SourceLocation where;       // of the section, for errors found later
 };
 
 CouplingParams parse_coupling(const core::ConfigNode& section);

@@ -121,6 +121,7 @@ void BlockKrylovSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   }
   stats_.last_iterations = it;
   stats_.last_residual = rel;
+  total_iterations_ += it;
   if (!(rel <= params_.tolerance))
     throw LinearSolverError("block-gmres: no convergence in " + std::to_string(it) +
                             " iterations (relative residual " + std::to_string(rel) + ")");

@@ -40,6 +40,8 @@ class BlockKrylovSolver final : public LinearSolver {
   const char* name() const override { return "block-gmres"; }
   // The solver of diagonal block i (its stats count the block's analyses and factorizations).
   const LinearSolver& block_solver(int i) const { return *solvers_[i]; }
+  // GMRES iterations of all solves so far (a caller's count over a Newton step is a difference).
+  long total_iterations() const { return total_iterations_; }
 
  private:
   BlockLayout layout_;
@@ -49,6 +51,7 @@ class BlockKrylovSolver final : public LinearSolver {
   std::vector<SparseMatrix> diag_;  // A_ii with their own pattern (ids kept across iterations)
   std::vector<std::unique_ptr<LinearSolver>> solvers_;
   Eigen::VectorXd w_, rhs_, zi_;  // preconditioner work vectors
+  long total_iterations_ = 0;
 
   void precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z);
 };

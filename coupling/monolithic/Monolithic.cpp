@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/la/BlockKrylovSolver.hpp"
 #include "core/log/Log.hpp"
 #include "fluid/FluidField.hpp"
 #include "fluid/ale/MeshMotion.hpp"
@@ -24,15 +25,19 @@ class Monolithic::System : public core::NewtonSystem {
       r.setConstant(std::numeric_limits<double>::quiet_NaN());
       return;
     }
-    Eigen::VectorXd rf, rs;
-    m_.f_.evaluate(rf, J ? &m_.f_.jacobian() : nullptr);
+    // The fields evaluate into their diagonal blocks of the coupled matrix.
+    core::BlockMatrix& A = *m_.A_;
+    if (J) {
+      if (J != &A.matrix())
+        throw std::logic_error("Monolithic: Newton's matrix is not the block system");
+      A.set_zero();
+    }
+    m_.f_.evaluate(r.segment(m_.ns_, m_.nf_), J ? A.block(1, 1) : core::MatrixBlock());
     // The fluid's forces on its interface, conservatively onto the structure's nodes.
     Eigen::Matrix3Xd fs;
     m_.map_.conservative(m_.f_.interface_forces(), fs);
     m_.s_.set_interface_forces(fs);
-    m_.s_.evaluate(rs, J ? &m_.s_.tangent() : nullptr);
-    r.segment(0, m_.ns_) = rs;
-    r.segment(m_.ns_, m_.nf_) = rf;
+    m_.s_.evaluate(r.segment(0, m_.ns_), J ? A.block(0, 0) : core::MatrixBlock());
     // Mesh motion: K_mm d_m + K_mG d_G (zero after every full step; the motion is linear).
     const fluid::MeshMotion& mm = m_.f_.mesh_motion();
     Eigen::VectorXd dI(m_.nm_), dG(static_cast<Eigen::Index>(m_.iface_.size()));
@@ -43,7 +48,7 @@ class Monolithic::System : public core::NewtonSystem {
     }
     r.segment(m_.ns_ + m_.nf_, m_.nm_) =
         mm.interior_matrix().eigen() * dI + mm.interface_coupling() * dG;
-    if (J) m_.assemble(*J);
+    if (J) m_.assemble_coupling(A);
   }
 
   void apply_increment(const Eigen::VectorXd& dx, double scale) override {
@@ -160,16 +165,38 @@ Monolithic::Monolithic(structure::StructureField& structure, fluid::FluidField& 
   np.blocks["displacement"].rel_residual = p_.newton_tolerance;
   np.line_search = core::LineSearch::none;
   np.reuse_jacobian = false;
-  core::LinearSolverParams lp;
-  lp.kind = core::LinearSolverKind::umfpack;
-  newton_ =
-      std::make_unique<core::NewtonSolver>(np, core::make_linear_solver(lp), "coupling.monolithic");
+  core::BlockLayout layout;
+  layout.add("structure", ns_);
+  layout.add("fluid", nf_);
+  layout.add("mesh", nm_);
+  A_ = std::make_unique<core::BlockMatrix>(layout, "monolithic FSI system");
+  std::unique_ptr<core::LinearSolver> solver;
+  if (p_.linear_solver == MonolithicLinearSolver::direct) {
+    core::LinearSolverParams lp;
+    lp.kind = core::LinearSolverKind::umfpack;
+    solver = core::make_linear_solver(lp);
+  } else {
+    core::BlockKrylovParams bp;
+    bp.preconditioner = p_.linear_solver == MonolithicLinearSolver::block_jacobi
+                            ? core::BlockPreconditionerKind::jacobi
+                            : core::BlockPreconditionerKind::gauss_seidel;
+    bp.block_solver = core::LinearSolverKind::umfpack;
+    bp.tolerance = p_.linear_tolerance;
+    bp.max_iterations = p_.linear_max_iterations;
+    auto block = std::make_unique<core::BlockKrylovSolver>(layout, bp);
+    block_solver_ = block.get();
+    solver = std::move(block);
+  }
+  newton_ = std::make_unique<core::NewtonSolver>(np, std::move(solver), "coupling.monolithic");
   system_ = std::make_unique<System>(*this);
   build_pattern();
   core::logger("coupling.monolithic")
-      ->info("coupled system: {} structure + {} fluid + {} mesh-motion equations, {} nonzeros, {}",
-             ns_, nf_, nm_, A_.nonzeros(),
-             p_.shape_derivatives ? "shape derivatives" : "without shape derivatives");
+      ->info(
+          "coupled system: {} structure + {} fluid + {} mesh-motion equations, {} nonzeros, "
+          "{}, {}",
+          ns_, nf_, nm_, A_->matrix().nonzeros(),
+          p_.shape_derivatives ? "shape derivatives" : "without shape derivatives",
+          block_solver_ ? "block GMRES" : "direct solve");
 }
 
 Monolithic::~Monolithic() = default;
@@ -195,15 +222,15 @@ void Monolithic::for_motion(int md, F&& f) const {
 }
 
 void Monolithic::build_pattern() {
-  core::SparsityBuilder b(n_);
-  const auto& Ks = s_.tangent().eigen();
-  for (int c = 0; c < Ks.outerSize(); ++c)
-    for (core::SparseMatrixType::InnerIterator it(Ks, c); it; ++it)
-      b.add_entry(static_cast<int>(it.row()), c);
-  const auto& J = f_.jacobian().eigen();
-  for (int c = 0; c < J.outerSize(); ++c)
-    for (core::SparseMatrixType::InnerIterator it(J, c); it; ++it)
-      b.add_entry(ns_ + static_cast<int>(it.row()), ns_ + c);
+  core::BlockMatrix& A = *A_;
+  const core::BlockLayout& L = A.row_layout();
+  // A coupling entry at global (row, column) of the coupled numbering, into its block.
+  auto add = [&](int gr, int gc) {
+    const int bi = L.block_of(gr), bj = L.block_of(gc);
+    A.add_entry_pattern(bi, bj, gr - L.offset(bi), gc - L.offset(bj));
+  };
+  A.add_pattern(0, 0, s_.tangent());
+  A.add_pattern(1, 1, f_.jacobian());
   // Interface rows and columns of the cells next to the interface (the values do not matter
   // for the pattern).
   f_.interface_cell_jacobians(iface_blocks_);
@@ -215,8 +242,7 @@ void Monolithic::build_pattern() {
       for (int col : rows) {
         const int ec = ext_[col];
         if (ec < 0 || (er < nf_ && ec < nf_)) continue;
-        for_row(er,
-                [&](int gr, double) { for_row(ec, [&](int gc, double) { b.add_entry(gr, gc); }); });
+        for_row(er, [&](int gr, double) { for_row(ec, [&](int gc, double) { add(gr, gc); }); });
       }
     }
   }
@@ -228,35 +254,24 @@ void Monolithic::build_pattern() {
         const int er = ext_[row];
         if (er < 0) continue;
         for_row(er, [&](int gr, double) {
-          for (int md : cols) for_motion(md, [&](int gc, double) { b.add_entry(gr, gc); });
+          for (int md : cols) for_motion(md, [&](int gc, double) { add(gr, gc); });
         });
       }
     }
   }
   const int m0 = ns_ + nf_;
   const fluid::MeshMotion& mm = f_.mesh_motion();
-  const auto& Km = mm.interior_matrix().eigen();
-  for (int c = 0; c < Km.outerSize(); ++c)
-    for (core::SparseMatrixType::InnerIterator it(Km, c); it; ++it)
-      b.add_entry(m0 + static_cast<int>(it.row()), m0 + c);
+  A.add_pattern(2, 2, mm.interior_matrix());
   const auto& Kg = mm.interface_coupling();
   for (int c = 0; c < Kg.outerSize(); ++c)
     for (Eigen::SparseMatrix<double>::InnerIterator it(Kg, c); it; ++it)
-      for (const Target& t : iface_[c]) b.add_entry(m0 + static_cast<int>(it.row()), t.index);
-  b.build(A_);
+      for (const Target& t : iface_[c]) add(m0 + static_cast<int>(it.row()), t.index);
+  A.build_pattern();
 }
 
-void Monolithic::assemble(core::SparseMatrix& A) {
+void Monolithic::assemble_coupling(core::BlockMatrix& blocks) {
   const double w = s_.interface_force_weight(), alpha = f_.grid_velocity_factor();
-  A.set_zero();
-  const auto& Ks = s_.tangent().eigen();
-  for (int c = 0; c < Ks.outerSize(); ++c)
-    for (core::SparseMatrixType::InnerIterator it(Ks, c); it; ++it)
-      A.add_entry(static_cast<int>(it.row()), c, it.value());
-  const auto& J = f_.jacobian().eigen();
-  for (int c = 0; c < J.outerSize(); ++c)
-    for (core::SparseMatrixType::InnerIterator it(J, c); it; ++it)
-      A.add_entry(ns_ + static_cast<int>(it.row()), ns_ + c, it.value());
+  core::SparseMatrix& A = blocks.matrix();  // coupling terms by coupled (global) index
   // Interface rows (times w, into the structure's rows) and interface columns (times alpha:
   // the interface velocity is the grid velocity alpha d_G - h).
   f_.interface_cell_jacobians(iface_blocks_);
@@ -302,10 +317,8 @@ void Monolithic::assemble(core::SparseMatrix& A) {
   }
   const int m0 = ns_ + nf_;
   const fluid::MeshMotion& mm = f_.mesh_motion();
-  const auto& Km = mm.interior_matrix().eigen();
-  for (int c = 0; c < Km.outerSize(); ++c)
-    for (core::SparseMatrixType::InnerIterator it(Km, c); it; ++it)
-      A.add_entry(m0 + static_cast<int>(it.row()), m0 + c, it.value());
+  // The mesh motion keeps its (linear) matrix: added into the mesh block by position map.
+  mesh_map_.add(mm.interior_matrix().values(), mm.interior_matrix(), 1.0, blocks.block(2, 2));
   const auto& Kg = mm.interface_coupling();
   for (int c = 0; c < Kg.outerSize(); ++c)
     for (Eigen::SparseMatrix<double>::InnerIterator it(Kg, c); it; ++it)
@@ -346,9 +359,12 @@ CouplingReport Monolithic::solve_step(double t_new, double dt) {
   motion_failure_.clear();
   // The step starts from the structure's predictor and the mesh motion it implies.
   if (move_fluid_mesh(true)) {
-    newton_result_ = newton_->solve(*system_, A_);
+    const long before = block_solver_ ? block_solver_->total_iterations() : 0;
+    newton_result_ = newton_->solve(*system_, A_->matrix());
+    linear_iterations_ = block_solver_ ? block_solver_->total_iterations() - before : 0;
   } else {
     newton_result_ = core::NewtonResult{};
+    linear_iterations_ = 0;
   }
   rep.iterations = newton_result_.iterations;
   rep.fluid_solves = newton_result_.iterations;  // one coupled linear solve per iteration
@@ -365,6 +381,17 @@ CouplingReport Monolithic::solve_step(double t_new, double dt) {
               newton_result_.observed_order());
   last_ = rep;
   return rep;
+}
+
+std::vector<std::string> Monolithic::monitor_columns() const {
+  auto c = CouplingAlgorithm::monitor_columns();
+  c.push_back("linear_iterations");
+  return c;
+}
+
+void Monolithic::monitor(std::map<std::string, double>& row) const {
+  CouplingAlgorithm::monitor(row);
+  row["linear_iterations"] = static_cast<double>(linear_iterations_);
 }
 
 void Monolithic::commit_step() {

@@ -1,9 +1,14 @@
 #pragma once
 // Monolithic coupling: Newton on the coupled system of the structure, the ALE fluid and its
-// mesh motion, assembled from the fields' own blocks, one linear solve (UMFPACK) per
-// iteration. No physics is written here: the structure's tangent, the fluid's Jacobian, its
-// element matrices at the interface and its shape derivatives, and the mesh motion's matrix come
-// from the kernels the partitioned coupling runs through the fields' solve_step().
+// mesh motion, one core::BlockMatrix with the blocks "structure", "fluid" and "mesh": each field
+// evaluates straight into its diagonal block (evaluate(r, A.block(k, k))), the coupling adds the
+// interface and shape-derivative terms and the mesh motion's matrix; one linear solve per
+// iteration, by one factorization (UMFPACK, the default) or block-preconditioned GMRES
+// (coupling.monolithic.linear_solver: block-gauss-seidel | block-jacobi,
+// core/la/BlockKrylovSolver.hpp). No physics is written here: the structure's tangent, the
+// fluid's Jacobian, its element matrices at the interface and its shape derivatives, and the
+// mesh motion's matrix come from the kernels the partitioned coupling runs through the fields'
+// solve_step().
 //
 // Unknowns: the structure's free equations s, the fluid's free equations f (its interface
 // velocity DOFs are not unknowns) and the interior mesh motion m. The interface is condensed
@@ -30,12 +35,17 @@
 // relative residual tolerance of coupling.monolithic. A cell that inverts, a failed linear
 // solve or a non-finite residual fail the step (the fields go back to the step's start).
 //
+// Monitor: linear_iterations, the block GMRES iterations of the step (0 with the direct solve).
+//
 // Calling order (CouplingAlgorithm): construct (checks the fields, builds the pattern once);
 // per step solve_step(t, dt) -> commit_step() | reject_step().
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/la/BlockSystem.hpp"
+#include "core/la/MatrixBlock.hpp"
 #include "core/la/SparseMatrix.hpp"
 #include "core/nonlinear/NewtonSolver.hpp"
 #include "coupling/CouplingAlgorithm.hpp"
@@ -43,6 +53,9 @@
 #include "coupling/mapping/InterfaceMapping.hpp"
 #include "fluid/CellBlocks.hpp"
 
+namespace fsci::core {
+class BlockKrylovSolver;
+}
 namespace fsci::structure {
 class StructureField;
 }
@@ -67,6 +80,8 @@ class Monolithic final : public CouplingAlgorithm {
   // The fields hold the whole state: the coupling keeps nothing between steps.
   void save(core::Checkpoint&) const override {}
   void load(const core::Checkpoint&) override {}
+  std::vector<std::string> monitor_columns() const override;
+  void monitor(std::map<std::string, double>& row) const override;
   // The last step's Newton (residual norms per iteration and block).
   const core::NewtonResult& last_newton() const { return newton_result_; }
 
@@ -91,7 +106,10 @@ class Monolithic final : public CouplingAlgorithm {
   // Interface DOF k * dim + i takes the grid velocity (0: a fluid dirichlet entry owns it, its
   // velocity does not follow the structure).
   std::vector<char> iface_coupled_;
-  core::SparseMatrix A_;
+  std::unique_ptr<core::BlockMatrix> A_;  // blocks structure (s), fluid (f), mesh (m)
+  core::SubmatrixMap mesh_map_;           // K_mm into the mesh block
+  const core::BlockKrylovSolver* block_solver_ = nullptr;  // owned by newton_; null: direct
+  long linear_iterations_ = 0;                             // of the last step
   std::unique_ptr<core::NewtonSolver> newton_;
   std::unique_ptr<System> system_;
   core::NewtonResult newton_result_;
@@ -100,7 +118,9 @@ class Monolithic final : public CouplingAlgorithm {
   std::string motion_failure_;
 
   void build_pattern();
-  void assemble(core::SparseMatrix& A);
+  // Everything but the fields' own diagonal blocks: the interface and shape-derivative terms
+  // and the mesh motion (the fields have evaluated into A's blocks before).
+  void assemble_coupling(core::BlockMatrix& A);
   // The fluid mesh for the structure's current interface displacement: interface nodes from
   // M d_s, interior from d_mesh_ (or solved by the mesh motion when solve_interior).
   bool move_fluid_mesh(bool solve_interior);

@@ -51,6 +51,12 @@ TEST(CouplingInput, UnknownWords) {
   expect_bad_input(run_app("check '" + kScene + "' --set coupling.mapping=nearest", dir),
                    "must be one of: matching, nearest-projection, rbf");
   expect_bad_input(run_app("check '" + kScene + "' --set coupling.tolerance=-1", dir), "> 0");
+  expect_bad_input(
+      run_app("check '" + kScene + "' --set coupling.monolithic.linear_solver=gmres", dir),
+      "must be one of: direct, block-gauss-seidel, block-jacobi");
+  expect_bad_input(
+      run_app("check '" + kScene + "' --set coupling.monolithic.linear_tolerance=1", dir),
+      "in (0, 1)");
 }
 
 TEST(CouplingInput, InterfaceMissingOnOneSide) {

@@ -98,3 +98,43 @@ TEST(Monolithic, AddedMassLightWall) {
   EXPECT_NEAR(last(mono.monitor, "p_mid"), last(dn.monitor, "p_mid"),
               1e-4 * std::abs(last(dn.monitor, "p_mid")));
 }
+
+// The block-preconditioned GMRES (coupling.monolithic.linear_solver, core/la/BlockKrylovSolver)
+// gives the direct solve's answer on the added-mass scene at density ratio 1 (the strongly
+// coupled case): the same Newton iterations per step and the same state to well below the
+// Newton tolerance, with Gauss-Seidel over the blocks needing fewer GMRES iterations than
+// Jacobi (measured: 21-23 against 34-39 per step of 2 Newton iterations).
+TEST(Monolithic, BlockGmresGivesTheDirectSolution) {
+  const std::string common =
+      "--steps 3 --set fields.structure.bodies[0].material.density=1 "
+      "--set coupling.algorithm=monolithic --set coupling.monolithic.linear_solver=";
+  const Outcome direct = run("added-mass.yaml", "block_direct", common + "direct");
+  ASSERT_EQ(direct.exit_code, 0) << direct.err;
+  const Outcome gs = run("added-mass.yaml", "block_gs", common + "block-gauss-seidel");
+  ASSERT_EQ(gs.exit_code, 0) << gs.err;
+  const Outcome jac = run("added-mass.yaml", "block_jacobi", common + "block-jacobi");
+  ASSERT_EQ(jac.exit_code, 0) << jac.err;
+  const auto& t = direct.monitor;
+  ASSERT_EQ(t.rows.size(), 3u);
+  for (const Outcome* o : {&gs, &jac}) {
+    ASSERT_EQ(o->monitor.rows.size(), 3u);
+    for (size_t k = 0; k < 3; ++k) {
+      const auto& a = t.rows[k];
+      const auto& b = o->monitor.rows[k];
+      EXPECT_EQ(b[o->monitor.column("coupling_iterations")], a[t.column("coupling_iterations")]);
+      for (const char* q : {"uy_mid", "p_mid"}) {
+        const double ref = a[t.column(q)];
+        EXPECT_NEAR(b[o->monitor.column(q)], ref, 1e-9 * std::abs(ref)) << q << ", step " << k + 1;
+      }
+    }
+  }
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(t.rows[k][t.column("linear_iterations")], 0);
+    const double it_gs = gs.monitor.rows[k][gs.monitor.column("linear_iterations")];
+    const double it_jac = jac.monitor.rows[k][jac.monitor.column("linear_iterations")];
+    EXPECT_GE(it_gs, 2);   // at least one per Newton iteration
+    EXPECT_LE(it_gs, 30);  // measured 21-23
+    EXPECT_LT(it_gs, it_jac);
+    EXPECT_LE(it_jac, 50);  // measured 34-39
+  }
+}
