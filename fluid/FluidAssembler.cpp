@@ -4,9 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/fem/CellDispatch.hpp"
 #include "core/fem/CellLoop.hpp"
 #include "core/fem/Quadrature.hpp"
+#include "fluid/FluidCellTypes.hpp"
 #include "fluid/NavierStokesElement.hpp"
 #include "fluid/StaticCondensation.hpp"
 
@@ -37,28 +37,10 @@ bool supports_cell_type(ElementTechnology tech, CellType t, std::string* why) {
 
 namespace {
 
-// The fluid's cells: equal order on every Lagrange type but the serendipity ones; Taylor-Hood
-// on the quadratic types with the linear pressure cell; faces of both.
-inline constexpr core::CellTypes<CellType::tri3, CellType::tri6, CellType::quad4, CellType::quad9,
-                                 CellType::tet4, CellType::tet10, CellType::hex8, CellType::hex27>
-    equal_order_types{};
-inline constexpr core::CellTypes<CellType::tri6, CellType::quad9, CellType::tet10, CellType::hex27>
-    taylor_hood_types{};
-inline constexpr core::CellTypes<CellType::line2, CellType::line3, CellType::tri3, CellType::tri6,
-                                 CellType::quad4, CellType::quad9>
-    fluid_face_types{};
-
-// Calls f.template operator()<TU, TP>() for the (technology, cell type) pair.
 template <class F>
 void dispatch(ElementTechnology tech, CellType t, F&& f) {
-  if (tech == ElementTechnology::taylor_hood)
-    core::dispatch_cell(
-        taylor_hood_types, t,
-        [&]<CellType TU>() { f.template operator()<TU, core::linear_cell_type(TU)>(); },
-        "fluid (taylor-hood)");
-  else
-    core::dispatch_cell(
-        equal_order_types, t, [&]<CellType TU>() { f.template operator()<TU, TU>(); }, "fluid");
+  dispatch_fluid_cell(tech, t, f,
+                      tech == ElementTechnology::taylor_hood ? "fluid (taylor-hood)" : "fluid");
 }
 
 }  // namespace

@@ -101,7 +101,8 @@ class FluidAssembler {
   StaticCondensation* condensation_ = nullptr;
 
   // The Navier-Stokes kernel of one block in the generic cell loop (subset empty: all cells);
-  // post(cell, Re, Ke) (the core::Cell: index, DOFs) runs between the kernel and the scatter into target.
+  // post(cell, Re, Ke) (the core::Cell: index, DOFs) runs between the kernel and the scatter into
+  // target.
   template <core::CellType TU, core::CellType TP, class Post>
   void loop(int block, const KernelParams& kp, const State& s, std::span<const int> subset,
             const core::CellTarget& target, Post&& post) const;

@@ -10,6 +10,7 @@
 #include "core/mesh/PointLocator.hpp"
 #include "fluid/FluidAssembler.hpp"
 #include "fluid/StaticCondensation.hpp"
+#include "fluid/TimeHistory.hpp"
 #include "spdlog/fmt/fmt.h"
 
 namespace fsci::fluid {
@@ -267,30 +268,15 @@ void FluidField::prepare_step(double t_new, double dt) {
   has_hist_ = false;
   const bool first = steps_done_ == 0 && cfg_.start_with_backward_euler;
   if (cfg_.scheme == TimeScheme::theta || cfg_.scheme == TimeScheme::bdf2) {
-    if (!(dt > 0)) throw std::invalid_argument("fluid: transient step needs dt > 0");
     has_hist_ = true;
-    const int nv = dofs_.num_dofs();
-    if (cfg_.scheme == TimeScheme::theta || first || steps_done_ == 0) {
-      const double th = (cfg_.scheme == TimeScheme::theta && !first) ? cfg_.theta : 1.0;
-      kp_.alpha0 = 1.0 / (th * dt);
-      for (int d = 0; d < nv; ++d) hist_[d] = x_n_[d] * kp_.alpha0 + (1 - th) / th * udot_n_[d];
-    } else {
-      const double w = dt / dt_prev_;
-      kp_.alpha0 = (1 + 2 * w) / ((1 + w) * dt);
-      for (int d = 0; d < nv; ++d)
-        hist_[d] = ((1 + w) * x_n_[d] - w * w / (1 + w) * x_nm1_[d]) / dt;
-    }
+    // BDF2 starts with a backward Euler step (no second level yet).
+    const TimeHistory th =
+        time_history(cfg_.scheme, cfg_.theta, first || steps_done_ == 0, dt, dt_prev_);
+    kp_.alpha0 = th.alpha0;
+    hist_ = th.history(x_n_, x_nm1_, udot_n_);
     kp_.tau_dt = cfg_.stabilization.include_dt ? dt : 0.0;
     // The grid velocity's history, by the same rule as the velocity's.
-    if (ale()) {
-      if (cfg_.scheme == TimeScheme::theta || first || steps_done_ == 0) {
-        const double th = (cfg_.scheme == TimeScheme::theta && !first) ? cfg_.theta : 1.0;
-        hm_ = dm_n_ * kp_.alpha0 + (1 - th) / th * wm_n_;
-      } else {
-        const double w = dt / dt_prev_;
-        hm_ = ((1 + w) * dm_n_ - w * w / (1 + w) * dm_nm1_) / dt;
-      }
-    }
+    if (ale()) hm_ = th.history(dm_n_, dm_nm1_, wm_n_);
   }
   x_ = x_n_;
   // Linear extrapolation in time as the Newton predictor of transient steps (saves about one

@@ -6,12 +6,14 @@
 namespace fsci::core {
 
 void add_cell_couplings(SparsityBuilder& builder, const CellBlock& cells, const DofMap& dofs,
-                        ScatterBy by) {
+                        ScatterBy by, std::span<const int> subset) {
   if (by == ScatterBy::map)
     throw std::invalid_argument("add_cell_couplings: ScatterBy::map has no pattern numbering");
   const int n = dofs.cell_num_dofs(cells.type);
   std::vector<int> g(n), e(n);
-  for (int c = 0; c < cells.num_cells(); ++c) {
+  const int count = subset.empty() ? cells.num_cells() : static_cast<int>(subset.size());
+  for (int k = 0; k < count; ++k) {
+    const int c = subset.empty() ? k : subset[k];
     dofs.cell_dofs(cells.cell(c), cells.type, g.data());
     if (by == ScatterBy::dof) {
       builder.add(g);

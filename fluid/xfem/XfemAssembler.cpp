@@ -5,9 +5,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/fem/CellLoop.hpp"
 #include "core/fem/Geometry.hpp"
 #include "core/fem/Quadrature.hpp"
 #include "fluid/FluidAssembler.hpp"
+#include "fluid/FluidCellTypes.hpp"
 #include "fluid/NavierStokesElement.hpp"
 #include "fluid/cut/CutQuadrature.hpp"
 #include "fluid/xfem/GhostPenalty.hpp"
@@ -19,46 +21,21 @@ using core::CellType;
 
 namespace {
 
-// Calls f.template operator()<TU, TP>() for the cell types the XFEM fluid supports.
 template <class F>
 void dispatch(ElementTechnology tech, CellType t, F&& f) {
-  if (tech == ElementTechnology::taylor_hood) {
-    switch (t) {
-      case CellType::tri6:
-        return f.template operator()<CellType::tri6, CellType::tri3>();
-      case CellType::quad9:
-        return f.template operator()<CellType::quad9, CellType::quad4>();
-      case CellType::tet10:
-        return f.template operator()<CellType::tet10, CellType::tet4>();
-      case CellType::hex27:
-        return f.template operator()<CellType::hex27, CellType::hex8>();
-      default:
-        break;
-    }
-  } else {
-    switch (t) {
-      case CellType::tri3:
-        return f.template operator()<CellType::tri3, CellType::tri3>();
-      case CellType::tri6:
-        return f.template operator()<CellType::tri6, CellType::tri6>();
-      case CellType::quad4:
-        return f.template operator()<CellType::quad4, CellType::quad4>();
-      case CellType::quad9:
-        return f.template operator()<CellType::quad9, CellType::quad9>();
-      case CellType::tet4:
-        return f.template operator()<CellType::tet4, CellType::tet4>();
-      case CellType::tet10:
-        return f.template operator()<CellType::tet10, CellType::tet10>();
-      case CellType::hex8:
-        return f.template operator()<CellType::hex8, CellType::hex8>();
-      case CellType::hex27:
-        return f.template operator()<CellType::hex27, CellType::hex27>();
-      default:
-        break;
-    }
-  }
-  throw std::invalid_argument("xfem: unsupported cell type " + std::string(core::cell_name(t)));
+  dispatch_fluid_cell(tech, t, f, "xfem");
 }
+
+core::CellTarget target_of(core::SparseMatrix* K, Eigen::VectorXd* r) {
+  return core::CellTarget(core::MatrixBlock::of(K), core::ScatterBy::equation,
+                          r ? r->data() : nullptr, core::ScatterBy::equation);
+}
+
+// The quadrature of one cell for the Navier-Stokes kernel: the cut cell's rule or the whole cell's.
+struct VolumeRule {
+  const core::Tabulation& u;
+  const core::Tabulation& p;
+};
 
 }  // namespace
 
@@ -81,21 +58,29 @@ XfemAssembler::XfemAssembler(const core::Mesh& mesh, const core::DofMap& dofs,
   cell_faces_ = faces_of_cells(faces_, total);
 }
 
+void XfemAssembler::set_cut(const CutData& d) {
+  cut_ = d;
+  fluid_cells_.assign(mesh_.blocks.size(), {});
+  boundary_cells_.assign(mesh_.blocks.size(), {});
+  if (!cut_.cut) return;
+  for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b)
+    for (int c = 0; c < mesh_.blocks[b].num_cells(); ++c)
+      if (cut_.cut->has_fluid(block_start_[b] + c)) fluid_cells_[b].push_back(c);
+  if (!cut_.rules) return;
+  for (const CutCellRule& rule : cut_.rules->rules())  // sorted by cell: local order per block
+    if (rule.boundary.size() > 0) {
+      const auto [b, c] = cut_.cut->block_cell(rule.cell);
+      boundary_cells_[b].push_back(c);
+    }
+}
+
 void XfemAssembler::pattern(core::SparseMatrix& K) const {
   core::SparsityBuilder builder(dofs_.num_equations());
-  std::vector<int> g, e, g1;
-  for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b) {
-    const auto& blk = mesh_.blocks[b];
-    const int n = dofs_.cell_num_dofs(blk.type);
-    g.resize(n);
-    e.resize(n);
-    for (int c = 0; c < blk.num_cells(); ++c) {
-      if (!cut_.cut->has_fluid(block_start_[b] + c)) continue;
-      dofs_.cell_dofs(blk.cell(c), blk.type, g.data());
-      for (int i = 0; i < n; ++i) e[i] = g[i] < 0 ? -1 : dofs_.equation(g[i]);
-      builder.add(e);
-    }
-  }
+  for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b)
+    if (!fluid_cells_[b].empty())  // (an empty subset would mean every cell)
+      core::add_cell_couplings(builder, mesh_.blocks[b], dofs_, core::ScatterBy::equation,
+                               fluid_cells_[b]);
+  std::vector<int> g, e;
   if (cut_.ghost_faces)
     for (int f : *cut_.ghost_faces) {
       e.clear();
@@ -117,50 +102,35 @@ void XfemAssembler::volume_loop(int block, const KernelParams& kp, const State& 
                                 core::SparseMatrix* K, Eigen::VectorXd* r) const {
   using E = NavierStokesElement<TU, TP>;
   constexpr int D = E::D;
-  const core::CellBlock& blk = mesh_.blocks[block];
-  double R[E::N], Ke[E::N * E::N];
-  int gd[E::N], eq[E::N];
-  double X[E::NU * D], u[E::NV], p[E::NP], h[E::NV];
+  core::CellSource src(mesh_.blocks[block], dofs_, mesh_.coords.data());
+  src.states = {s.x, s.hist, nullptr};
+  src.subset = fluid_cells_[block];  // fictitious cells are not visited
+  if (src.subset.empty()) return;    // (an empty subset would mean every cell)
+  auto rules = [&](int c) {
+    const CutCellRule* rule = cut_.rules->find(block_start_[block] + c);
+    return rule ? VolumeRule{rule->u, rule->p} : VolumeRule{tab_u_[block], tab_p_[block]};
+  };
   std::vector<double> body;
   typename E::Data data;
-  data.X = X;
-  data.u = u;
-  data.p = p;
-  data.hist = s.hist ? h : nullptr;
-  for (int c = 0; c < blk.num_cells(); ++c) {
-    const int cid = block_start_[block] + c;
-    if (!cut_.cut->has_fluid(cid)) continue;
-    const CutCellRule* rule = cut_.rules->find(cid);
-    const core::Tabulation& tu = rule ? rule->u : tab_u_[block];
-    const core::Tabulation& tp = rule ? rule->p : tab_p_[block];
-    auto nodes = blk.cell(c);
-    dofs_.cell_dofs(nodes, TU, gd);
-    for (int a = 0; a < E::NU; ++a)
-      for (int i = 0; i < D; ++i) X[a * D + i] = mesh_.node(nodes[a])[i];
-    for (int k = 0; k < E::NV; ++k) u[k] = (*s.x)[gd[k]];
-    for (int k = 0; k < E::NP; ++k) p[k] = (*s.x)[gd[E::NV + k]];
-    if (s.hist)
-      for (int k = 0; k < E::NV; ++k) h[k] = (*s.hist)[gd[k]];
+  auto kernel = [&](const auto& cell, const VolumeRule& rule, double* R, double* Ke) {
+    data.X = cell.X;
+    data.u = cell.values[0];
+    data.p = cell.values[0] + E::NV;
+    data.hist = s.hist ? cell.values[1] : nullptr;
     if (s.body) {
-      body.resize(static_cast<size_t>(tu.num_points) * D);
-      for (int q = 0; q < tu.num_points; ++q) {
+      body.resize(static_cast<size_t>(rule.u.num_points) * D);
+      for (int q = 0; q < rule.u.num_points; ++q) {
         double xq[3] = {0, 0, 0};
-        const double* Nq = tu.values(q);
+        const double* Nq = rule.u.values(q);
         for (int a = 0; a < E::NU; ++a)
-          for (int i = 0; i < D; ++i) xq[i] += Nq[a] * X[a * D + i];
+          for (int i = 0; i < D; ++i) xq[i] += Nq[a] * cell.X[a * D + i];
         for (int i = 0; i < D; ++i) body[q * D + i] = (*s.body)[i](xq, s.time);
       }
       data.body = body.data();
     }
-    std::fill(R, R + E::N, 0.0);
-    if (K) std::fill(Ke, Ke + E::N * E::N, 0.0);
-    E::evaluate(kp, tu, tp, data, R, K ? Ke : nullptr);
-    for (int i = 0; i < E::N; ++i) eq[i] = dofs_.equation(gd[i]);
-    if (K) K->add_square<E::N>(eq, Ke);
-    if (r)
-      for (int i = 0; i < E::N; ++i)
-        if (eq[i] >= 0) (*r)[eq[i]] += R[i];
-  }
+    E::evaluate(kp, rule.u, rule.p, data, R, Ke);
+  };
+  core::cell_loop<TU, D, E::N>(src, rules, kernel, target_of(K, r));
 }
 
 template <CellType TU, CellType TP>
@@ -169,22 +139,19 @@ void XfemAssembler::nitsche_loop(int block, const KernelParams& kp, const State&
                                  std::vector<std::vector<double>>* tractions) const {
   using NI = NitscheInterface<TU, TP>;
   constexpr int D = NI::D;
-  const core::CellBlock& blk = mesh_.blocks[block];
-  double R[NI::N], Ke[NI::N * NI::N];
-  int gd[NI::N], eq[NI::N];
-  double X[NI::NU * D], u[NI::NV], p[NI::NP];
-  const auto rules = cut_.rules->rules();
-  for (size_t ri = 0; ri < rules.size(); ++ri) {
-    const CutCellRule& rule = rules[ri];
-    if (rule.boundary.size() == 0) continue;
-    const auto [b, c] = cut_.cut->block_cell(rule.cell);
-    if (b != block) continue;
-    auto nodes = blk.cell(c);
-    dofs_.cell_dofs(nodes, TU, gd);
-    for (int a = 0; a < NI::NU; ++a)
-      for (int i = 0; i < D; ++i) X[a * D + i] = mesh_.node(nodes[a])[i];
-    for (int k = 0; k < NI::NV; ++k) u[k] = (*s.x)[gd[k]];
-    for (int k = 0; k < NI::NP; ++k) p[k] = (*s.x)[gd[NI::NV + k]];
+  core::CellSource src(mesh_.blocks[block], dofs_, mesh_.coords.data());
+  src.states[0] = s.x;
+  src.subset = boundary_cells_[block];  // the cells the interface passes through
+  if (src.subset.empty()) return;
+  const CutCellRule* first = cut_.rules->rules().data();
+  auto rules = [&](int c) -> const CutCellRule& {
+    return *cut_.rules->find(block_start_[block] + c);
+  };
+  auto kernel = [&](const auto& cell, const CutCellRule& rule, double* R, double* Ke) {
+    const size_t ri = static_cast<size_t>(&rule - first);
+    const double* X = cell.X;
+    const double* u = cell.values[0];
+    const double* p = cell.values[0] + NI::NV;
     const double* g = (*cut_.g)[ri].data();
     if (tractions) {
       auto& t = (*tractions)[ri];
@@ -195,19 +162,13 @@ void XfemAssembler::nitsche_loop(int block, const KernelParams& kp, const State&
                                   &rule.boundary.normal[3 * q], g + 3 * q, 1.0, q, dN, P);
         for (int i = 0; i < D; ++i) t[3 * q + i] = -(pt.t[i] - pt.alpha * (pt.uq[i] - pt.g[i]));
       }
-      continue;
+      return;
     }
-    std::fill(R, R + NI::N, 0.0);
-    if (K) std::fill(Ke, Ke + NI::N * NI::N, 0.0);
     NI::evaluate(kp, params_.nitsche_penalty, rule.h, rule.ub, rule.pb,
-                 rule.boundary.weights.data(), rule.boundary.normal.data(), X, u, p, g, R,
-                 K ? Ke : nullptr);
-    for (int i = 0; i < NI::N; ++i) eq[i] = dofs_.equation(gd[i]);
-    if (K) K->add_square<NI::N>(eq, Ke);
-    if (r)
-      for (int i = 0; i < NI::N; ++i)
-        if (eq[i] >= 0) (*r)[eq[i]] += R[i];
-  }
+                 rule.boundary.weights.data(), rule.boundary.normal.data(), X, u, p, g, R, Ke);
+  };
+  core::cell_loop<TU, D, NI::N>(src, rules, kernel,
+                                tractions ? core::CellTarget{} : target_of(K, r));
 }
 
 const XfemAssembler::FacePoints& XfemAssembler::face_points(int f) {
@@ -341,40 +302,33 @@ void XfemAssembler::interface_tractions(const KernelParams& kp, const State& s,
 
 double XfemAssembler::divergence_integral(const Eigen::VectorXd& x) const {
   double total = 0;
-  const int D = mesh_.dim;
-  for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b) {
-    const auto& blk = mesh_.blocks[b];
-    const int nu = blk.nodes_per_cell();
-    std::vector<int> gd(dofs_.cell_num_dofs(blk.type));
-    std::vector<double> X(static_cast<size_t>(nu) * D), dN(static_cast<size_t>(nu) * D);
-    for (int c = 0; c < blk.num_cells(); ++c) {
-      const int cid = block_start_[b] + c;
-      if (!cut_.cut->has_fluid(cid)) continue;
-      const CutCellRule* rule = cut_.rules->find(cid);
-      const core::Tabulation& tu = rule ? rule->u : tab_u_[b];
-      auto nodes = blk.cell(c);
-      dofs_.cell_dofs(nodes, blk.type, gd.data());
-      for (int a = 0; a < nu; ++a)
-        for (int i = 0; i < D; ++i) X[a * D + i] = mesh_.node(nodes[a])[i];
-      for (int q = 0; q < tu.num_points; ++q) {
-        double div = 0, detJ;
-        if (D == 2) {
-          core::PointGeometry<2> g;
-          core::compute_jacobian<2>(nu, X.data(), tu.gradients(q), g);
-          core::physical_gradients<2>(nu, tu.gradients(q), g, dN.data());
-          detJ = g.detJ;
-        } else {
-          core::PointGeometry<3> g;
-          core::compute_jacobian<3>(nu, X.data(), tu.gradients(q), g);
-          core::physical_gradients<3>(nu, tu.gradients(q), g, dN.data());
-          detJ = g.detJ;
+  for (int b = 0; b < static_cast<int>(mesh_.blocks.size()); ++b)
+    dispatch(tech_, mesh_.blocks[b].type, [&]<CellType TU, CellType TP>() {
+      using E = NavierStokesElement<TU, TP>;
+      constexpr int D = E::D;
+      core::CellSource src(mesh_.blocks[b], dofs_, mesh_.coords.data());
+      src.states[0] = &x;
+      src.subset = fluid_cells_[b];
+      if (src.subset.empty()) return;
+      auto rules = [&](int c) -> const core::Tabulation& {
+        const CutCellRule* rule = cut_.rules->find(block_start_[b] + c);
+        return rule ? rule->u : tab_u_[b];
+      };
+      auto kernel = [&](const auto& cell, const core::Tabulation& tu, double*, double*) {
+        const double* u = cell.values[0];
+        double dN[E::NU][D];
+        for (int q = 0; q < tu.num_points; ++q) {
+          core::PointGeometry<D> g;
+          core::compute_jacobian<D>(E::NU, cell.X, tu.gradients(q), g);
+          core::physical_gradients<D>(E::NU, tu.gradients(q), g, &dN[0][0]);
+          double div = 0;
+          for (int a = 0; a < E::NU; ++a)
+            for (int i = 0; i < D; ++i) div += dN[a][i] * u[a * D + i];
+          total += tu.weights[q] * g.detJ * div;
         }
-        for (int a = 0; a < nu; ++a)
-          for (int i = 0; i < D; ++i) div += dN[a * D + i] * x[gd[a * D + i]];
-        total += tu.weights[q] * detJ * div;
-      }
-    }
-  }
+      };
+      core::cell_loop<TU, D, E::N>(src, rules, kernel, core::CellTarget{});
+    });
   return total;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// The element loops of the XFEM fluid: the Navier-Stokes kernel (fluid/NavierStokesElement.hpp)
-// on every cell that holds fluid — with the cell's Gauss rule when it is whole, with the points
+// The element loops of the XFEM fluid, in the generic cell loop (core/fem/CellLoop.hpp) with
+// per-cell rules: the Navier-Stokes kernel (fluid/NavierStokesElement.hpp) on every cell that
+// holds fluid — with the cell's Gauss rule when it is whole, with the points
 // of its fluid part when it is cut (fluid/xfem/CutCellRules.hpp): one kernel for both —, the
 // embedded Dirichlet condition on the interface points (stress-based multiplier or Nitsche), and
 // the ghost penalty on the faces of cut cells. Residuals and Jacobians over free equations;
@@ -53,7 +54,8 @@ class XfemAssembler {
 
   const std::vector<InteriorFace>& faces() const { return faces_; }
   const std::vector<std::vector<int>>& cell_faces() const { return cell_faces_; }
-  void set_cut(const CutData& d) { cut_ = d; }
+  // Also lists, per block, the cells with fluid and those the interface passes through.
+  void set_cut(const CutData& d);
 
   // Pattern of the free equations: cells with fluid, ghost-penalty faces, multiplier patches.
   void pattern(core::SparseMatrix& K) const;
@@ -88,6 +90,8 @@ class XfemAssembler {
   std::map<int, FacePoints> face_points_;  // ghost-penalty faces met so far (fixed mesh)
   StressMultiplier multiplier_;
   CutData cut_;
+  // Per block, local cell indices (set_cut): cells holding fluid; cut cells with interface points.
+  std::vector<std::vector<int>> fluid_cells_, boundary_cells_;
 
   const FacePoints& face_points(int f);
   template <core::CellType TU, core::CellType TP>

@@ -8,6 +8,7 @@
 #include "core/log/Log.hpp"
 #include "core/mesh/PointLocator.hpp"
 #include "fluid/FluidAssembler.hpp"
+#include "fluid/TimeHistory.hpp"
 #include "fluid/xfem/HistoryTransfer.hpp"
 #include "fluid/xfem/XfemAssembler.hpp"
 
@@ -194,19 +195,11 @@ void XfemFluidField::prepare_step(double t_new, double dt) {
   recut(t_new);  // new DOF set; history of newly physical nodes extended
   const bool first = steps_done_ == 0 && fc.start_with_backward_euler;
   if (fc.scheme == TimeScheme::theta || fc.scheme == TimeScheme::bdf2) {
-    if (!(dt > 0)) throw std::invalid_argument("fluid: transient step needs dt > 0");
     has_hist_ = true;
-    const int nv = dofs_.num_dofs();
-    if (fc.scheme == TimeScheme::theta || first || steps_done_ == 0) {
-      const double th = (fc.scheme == TimeScheme::theta && !first) ? fc.theta : 1.0;
-      kp_.alpha0 = 1.0 / (th * dt);
-      for (int d = 0; d < nv; ++d) hist_[d] = x_n_[d] * kp_.alpha0 + (1 - th) / th * udot_n_[d];
-    } else {
-      const double w = dt / dt_prev_;
-      kp_.alpha0 = (1 + 2 * w) / ((1 + w) * dt);
-      for (int d = 0; d < nv; ++d)
-        hist_[d] = ((1 + w) * x_n_[d] - w * w / (1 + w) * x_nm1_[d]) / dt;
-    }
+    const TimeHistory th =
+        time_history(fc.scheme, fc.theta, first || steps_done_ == 0, dt, dt_prev_);
+    kp_.alpha0 = th.alpha0;
+    hist_ = th.history(x_n_, x_nm1_, udot_n_);
     kp_.tau_dt = fc.stabilization.include_dt ? dt : 0.0;
   }
   x_ = x_n_;
