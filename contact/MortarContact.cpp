@@ -5,11 +5,33 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <stdexcept>
 
 #include "core/log/Log.hpp"
 
 namespace fsci::contact {
+
+namespace {
+
+// CPU time of this thread: the parts' shares stay meaningful on a loaded machine.
+double cpu_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Adds the CPU time from construction to destruction to `into`.
+struct CpuTimer {
+  double& into;
+  double t0 = cpu_seconds();
+  explicit CpuTimer(double& target) : into(target) {}
+  ~CpuTimer() { into += cpu_seconds() - t0; }
+  CpuTimer(const CpuTimer&) = delete;
+  CpuTimer& operator=(const CpuTimer&) = delete;
+};
+
+}  // namespace
 
 MortarContact::MortarContact(ContactParams params) : params_(std::move(params)) {
   if (params_.pairs.empty()) throw std::invalid_argument("MortarContact: no contact pairs");
@@ -88,7 +110,11 @@ void MortarContact::update_geometry(const core::NewtonContext& ctx) {
       geometry_x_ == ctx.x)
     return;
   for (auto& cp : pairs_) {
-    cp.update(ctx.x, ctx.time);
+    {
+      const CpuTimer timer(timings_.geometry);
+      cp.update(ctx.x, ctx.time);
+    }
+    const CpuTimer timer(timings_.search);
     cp.search(params_.search_margin, cp.cand_offsets, cp.cand_master);
   }
   geometry_x_ = ctx.x;
@@ -183,12 +209,15 @@ void MortarContact::evaluate(const core::NewtonContext& ctx, Eigen::VectorXd& r,
   // The active set moves with the Newton iterations (evaluations with a tangent); residual-only
   // evaluations (line-search trials) keep it.
   if (J) changed_ = false;
+  ++timings_.evaluations;
+  if (J) ++timings_.tangent_evaluations;
   int entered = 0, left = 0;
   for (auto& cp : pairs_) {
     if (J && !cp.candidates_in_pattern())
       throw std::logic_error(
           "MortarContact::evaluate: the tangent pattern lacks contact couplings "
           "(needs_new_pattern() was not honoured)");
+    const CpuTimer timer(timings_.integrate);
     cp.integrate_values(params_.mortar, ctx.time);
     if (J) changed_ = cp.update_active_set(params_.min_coverage, &entered, &left) || changed_;
   }
@@ -196,6 +225,7 @@ void MortarContact::evaluate(const core::NewtonContext& ctx, Eigen::VectorXd& r,
     core::logger("contact")->debug(
         "iteration {}: {} active nodes (+{} -{}), max penetration {:.3e}, max pressure {:.4g}",
         ctx.iteration, active_nodes(), entered, left, max_penetration(), max_contact_pressure());
+  double condense_t0 = cpu_seconds();
   if (ctx.weight_old != 0.0 && f_committed_.size() == r.size()) r += ctx.weight_old * f_committed_;
 
   std::vector<CondensedNode>& nodes = J ? nodes_ : trial_nodes_;
@@ -214,7 +244,13 @@ void MortarContact::evaluate(const core::NewtonContext& ctx, Eigen::VectorXd& r,
     lin.force_normal = &cp.force_normal;
     lin.force_normal_dn = cp.plane ? nullptr : &cp.normals.dn;
     lin.weight = w;
-    if (J) cp.integrator->linearize(cp.input(params_.mortar), lin, select, J, cp.data);
+    if (J) {
+      const double t0 = cpu_seconds();
+      cp.integrator->linearize(cp.input(params_.mortar), lin, select, J, cp.data);
+      const double t1 = cpu_seconds();
+      timings_.linearize += t1 - t0;
+      condense_t0 += t1 - t0;  // not condensation time
+    }
 
     // Contact forces with the current multipliers at the constrained DOFs (support reactions).
     for (int j = 0; j < sl.num_nodes(); ++j) {
@@ -273,11 +309,13 @@ void MortarContact::evaluate(const core::NewtonContext& ctx, Eigen::VectorXd& r,
   }
   cond_.apply(nodes, r, J);
   if (J) sdx_.assign(nodes_.size(), 0.0);
+  timings_.condense += cpu_seconds() - condense_t0;
 }
 
 void MortarContact::recover(const core::NewtonContext& ctx, const Eigen::VectorXd& dx) {
   geometry_valid_ = false;
   if (ctx.iteration < 0) return;  // a predictor's increment: no multiplier moves
+  const CpuTimer timer(timings_.condense);
   const core::DofMap& dofs = ctx.dofs;
   if (numbering_version_ != dofs.numbering_version() ||
       static_cast<int>(eq_to_dof_.size()) != dofs.num_equations()) {

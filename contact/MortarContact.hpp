@@ -64,6 +64,17 @@ class MortarContact final : public core::NewtonContribution {
   int pattern_rebuilds() const { return pattern_rebuilds_; }
   const ContactParams& params() const { return params_; }
 
+  // CPU time of the calling thread spent in each part since construction (bench/bench_contact):
+  // geometry = current positions and nodal normals, search = boxes and the bounding-volume tree,
+  // integrate = mortar values (D, M, gaps) and the active set, linearize = the Dual-number pass
+  // into J, condense = the condensation data, the row operations and the multipliers' recovery.
+  struct Timings {
+    double geometry = 0, search = 0, integrate = 0, linearize = 0, condense = 0;
+    int evaluations = 0, tangent_evaluations = 0;
+    double total() const { return geometry + search + integrate + linearize + condense; }
+  };
+  const Timings& timings() const { return timings_; }
+
  private:
   ContactParams params_;
   std::vector<ContactPair> pairs_;
@@ -80,6 +91,7 @@ class MortarContact final : public core::NewtonContribution {
   bool changed_ = false;
   double dz_norm_ = 0.0;
   int pattern_rebuilds_ = 0;
+  Timings timings_;
   // The configuration the geometry (positions, normals, search) was last computed for.
   Eigen::VectorXd geometry_x_;
   double geometry_t_ = 0.0;

@@ -132,11 +132,13 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       p.core = n.get_number("core", 0.5, Range{0.0, 1.0, true, true});
       p.type = parse_cell_type(n, "element", dim, dim == 2 ? CellType::quad4 : CellType::hex8);
       p.half = g == "half-disk";
-      // About cells^2 (cells^3 for the octant) cells; the cylinder adds its length.
-      const double per_section =
-          double(p.cells) * p.cells * (dim == 3 && g == "sphere-octant" ? p.cells : 1);
-      if (g != "half-cylinder") check_mesh_fits(n, "cells", per_section, dim, p.type);
+      p.pole_zone = n.get_number("pole_zone", 0.0, Range{0.0, 1.0, false, true});
+      p.growth = n.get_number("growth", p.growth, Range{1.0, 10.0, true, false});
       try {
+        // The cells of one quarter section (or the octant); the cylinder adds its length.
+        const double per_section = static_cast<double>(round_body_cells(p, g == "sphere-octant")) *
+                                   (g == "half-disk" || g == "half-cylinder" ? 2 : 1);
+        if (g != "half-cylinder") check_mesh_fits(n, "cells", per_section, dim, p.type);
         if (g == "sphere-octant") {
           mesh = make_sphere_octant(p);
         } else if (g == "half-cylinder") {

@@ -97,6 +97,45 @@ TEST(ContactBodies, SphereOctant) {
   }
 }
 
+// pole_zone: the surface faces at the lowest point are uniform, z R / cells wide (to the
+// sphere's curvature), the mesh is valid, and round_body_cells counts its cells.
+TEST(ContactBodies, PoleZoneIsUniformAndFine) {
+  for (int n : {2, 4, 8}) {
+    RoundBodyParams p;
+    p.center = {0.0, 0.0, 1.0};
+    p.radius = 1.0;
+    p.cells = n;
+    p.pole_zone = 0.12;
+    p.growth = 1.5;
+    p.type = CellType::hex8;
+    const Mesh m = make_sphere_octant(p);
+    check_round_body<3>(m, {"surface", "top", "symmetry_x", "symmetry_y"}, p.center, p.radius);
+    EXPECT_EQ(m.num_cells(), round_body_cells(p, true));
+    EXPECT_LT(std::abs(mesh_volume(m) - kPi / 6), 0.01);
+    // Surface nodes on the line y = 0 inside the zone: x = R sin(atan(u)), u = k z / n.
+    int found = 0;
+    for (int node : m.face_set_nodes("surface")) {
+      const double* x = m.node(node);
+      if (std::abs(x[1]) > 1e-12 || x[0] > 0.12) continue;
+      const double u = std::tan(std::asin(x[0]));
+      EXPECT_NEAR(u * n / 0.12, std::round(u * n / 0.12), 1e-9);
+      ++found;
+    }
+    EXPECT_EQ(found, n + 1);
+    RoundBodyParams d = p;
+    d.center = {0.0, 0.0, 0.0};
+    d.type = CellType::quad4;
+    const Mesh disk = make_disk_segment(d);
+    check_round_body<2>(disk, {"surface", "top", "symmetry"}, d.center, d.radius);
+    EXPECT_EQ(disk.num_cells(), round_body_cells(d, false));
+  }
+  RoundBodyParams bad;
+  bad.pole_zone = 0.1;
+  bad.growth = 1.0;
+  bad.type = CellType::hex8;
+  EXPECT_THROW(make_sphere_octant(bad), std::invalid_argument);
+}
+
 TEST(ContactBodies, HalfCylinder) {
   RoundBodyParams p;
   p.center = {0.0, 0.0, 0.5};

@@ -1,14 +1,14 @@
-// Hertz: the sphere (configs/hertz-3d.yaml: octant, R = 1, E = 200, nu = 0.3, top pushed down
-// 0.012 R: a / R = 0.11) on a rigid plane on the meshes cells 6, 8, 10 (grading 6) (HertzRuns.hpp).
-//
-// The maximum pressure is within 5 % of Hertz for the computed load on every mesh (asserted;
-// measured +2.4, +1.0, +3.0 %, and +2.9 % at cells 12). The contact radius does not converge
-// monotonically on these meshes: the least-squares radius is -16.2, -3.9, -5.1 % off (the
-// tributary-area radius -0.7, +17.9, +3.3 %). The sphere octant puts only 4, 8, 9 slave nodes
-// into the contact zone (15 at cells 12), not on rings of equal radius, so both radius measures
-// jump with the node layout; the "within 5 % with the error shrinking" for the radius
-// is not met (DISABLED below, kept as the honest check). A mesh refined locally around the
-// pole is what it needs.
+// Hertz: the sphere (configs/hertz-3d.yaml: octant graded towards the pole, R = 1, E = 200,
+// nu = 0.3, top pushed down 0.006 R: a / R = 0.078) on a rigid plane, the refinement series
+// cells 2, 4, 8 (0.7, 2.8, 5.5 cells across the contact radius; 4, 11, 33 active slave nodes)
+// measured on the reference surface (HertzRuns.hpp explains why): both errors shrink with every
+// refinement and are within 5 % on the finest mesh (asserted). Measured when written:
+//   cells 2: p0 -7.13 %, a_moment +12.2 %  (a fit -0.88 %)
+//   cells 4: p0 +0.41 %, a_moment +0.59 %  (a fit -0.62 %)
+//   cells 8: p0 +0.27 %, a_moment +0.09 %  (a fit -1.25 %)
+// The least-squares radius `a` (the nodes above 0.2 p0) is within 1.3 % on all three but does
+// not shrink monotonically: below 2 % its error depends on where the nodes next to the contact
+// edge happen to lie; the force moment takes every nodal force and converges.
 #include <gtest/gtest.h>
 
 #include "HertzRuns.hpp"
@@ -16,26 +16,20 @@
 namespace fsci {
 namespace {
 
-TEST(HertzLong, Sphere3DPressureWithinFivePercent) {
-  for (int cells : {6, 8, 10}) {
-    const test::HertzResult r = test::run_hertz(3, cells, 6.0, 0.012);
-    test::print_hertz("3D", cells, r);
-    ASSERT_GT(r.load, 0);
-    EXPECT_LT(r.error_p0(), 0.05) << "cells " << cells;
+TEST(HertzLong, Sphere3DWithinFivePercentAndShrinking) {
+  std::vector<test::HertzResult> res;
+  for (int cells : {2, 4, 8}) {
+    res.push_back(test::run_hertz(3, cells, 1.0, 0.006));
+    test::print_hertz("3D", cells, res.back());
+    ASSERT_GT(res.back().load, 0);
   }
-}
-
-TEST(HertzLong, DISABLED_Sphere3DRadiusWithinFivePercentAndShrinking) {
-  double prev_a = 1e300;
-  test::HertzResult r;
-  for (int cells : {6, 8, 10}) {
-    r = test::run_hertz(3, cells, 6.0, 0.012);
-    test::print_hertz("3D", cells, r);
-    ASSERT_GT(r.load, 0);
-    EXPECT_LT(r.error_a(), prev_a) << "cells " << cells;
-    prev_a = r.error_a();
+  for (size_t k = 1; k < res.size(); ++k) {
+    EXPECT_LT(res[k].error_p0_ref(), res[k - 1].error_p0_ref()) << "level " << k;
+    EXPECT_LT(res[k].error_a_moment(), res[k - 1].error_a_moment()) << "level " << k;
   }
-  EXPECT_LT(r.error_a(), 0.05);
+  EXPECT_LT(res.back().error_p0_ref(), 0.05);
+  EXPECT_LT(res.back().error_a_moment(), 0.05);
+  EXPECT_LT(res.back().error_a_ref(), 0.05);
 }
 
 }  // namespace
