@@ -81,14 +81,15 @@ void ContactPair::search(double margin, std::vector<int>& offsets, std::vector<i
   masters.clear();
   if (plane) return;
   auto boxes = [](const ContactSurface& s, std::vector<Box>& out) {
+    const Eigen::Matrix3Xd& xc = s.x_committed.cols() == s.x.cols() ? s.x_committed : s.X;
     out.resize(s.num_faces());
     for (int f = 0; f < s.num_faces(); ++f) {
       Box& b = out[f];
       for (int i = 0; i < 3; ++i) b.lo[i] = b.hi[i] = s.x(i, s.face(f)[0]);
       for (int a : s.face(f))
         for (int i = 0; i < 3; ++i) {
-          b.lo[i] = std::min(b.lo[i], s.x(i, a));
-          b.hi[i] = std::max(b.hi[i], s.x(i, a));
+          b.lo[i] = std::min({b.lo[i], s.x(i, a), xc(i, a)});
+          b.hi[i] = std::max({b.hi[i], s.x(i, a), xc(i, a)});
         }
     }
   };
@@ -104,6 +105,14 @@ void ContactPair::search(double margin, std::vector<int>& offsets, std::vector<i
     std::sort(masters.begin() + offsets[f], masters.end());
     offsets[f + 1] = static_cast<int>(masters.size());
   }
+}
+
+void ContactPair::commit_positions(const Eigen::VectorXd& x, double t) {
+  slave.update(x, t);
+  slave.x_committed = slave.x;
+  if (plane) return;
+  master.update(x, t);
+  master.x_committed = master.x;
 }
 
 bool ContactPair::candidates_in_pattern() const {

@@ -39,7 +39,7 @@ struct ContactPair {
   void init();
   void update(const Eigen::VectorXd& x, double t);
   // Candidates (slave face, master face) whose boxes, inflated by margin times the larger mean
-  // face size, overlap.
+  // face size, overlap; each box holds the face at the current and at the committed positions.
   void search(double margin, std::vector<int>& offsets, std::vector<int>& masters);
   void integrate_values(const MortarOptions& opt, double t);
   // A_{i} = {j eligible : z_j - c_n g_j > 0}; returns whether the set changed. Counts the
@@ -47,6 +47,8 @@ struct ContactPair {
   bool update_active_set(double min_coverage, int* entered = nullptr, int* left = nullptr);
   double nodal_gap(int j) const { return data.D[j] != 0 ? data.G[j] / data.D[j] : 0.0; }
   IntegrationInput input(const MortarOptions& opt) const;
+  // The surfaces' positions at displacement x become the committed ones (an accepted step).
+  void commit_positions(const Eigen::VectorXd& x, double t);
   static std::uint64_t key(int s, int m) {
     return (static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(m);
   }

@@ -362,7 +362,9 @@ void MortarContact::commit(const core::NewtonContext& ctx) {
   for (auto& cp : pairs_) {
     cp.z_committed = cp.z;
     cp.active_committed = cp.active;
+    cp.commit_positions(ctx.x, ctx.time);
   }
+  geometry_valid_ = false;
 }
 
 void MortarContact::reject() {

@@ -27,5 +27,36 @@ TEST(ContactPatchScene, UniformPressureThroughTheApp) {
   EXPECT_LE(run.newton.back().iterations, 3);
 }
 
+// The same scene pushed 0.2 (a whole slave face deep) in one step: the predictor moves the
+// upper block 0.2 into the lower one before contact acts. The search boxes sweep each face from
+// its committed to its current position, so the faces find each other; without the sweep the
+// boxes (inflated by half a face) missed each other and the bodies passed through one another
+// with zero contact force and no message. Exact: sigma_y = E 0.2 / 1 = 2.0e5, to 1e-10.
+TEST(ContactPatchScene, DeepPredictorPenetrationIsFound) {
+  test::ContactRun run(
+      core::Config::load(std::string(FSCI_SOURCE_DIR) + "/configs/contact-patch-2d.yaml",
+                         {"fields.structure.dirichlet[1].value=[0, \"-0.2*t\"]"}));
+  ASSERT_TRUE(run.run());
+  constexpr double p = 2.0e5;
+  const contact::ContactPair& cp = run.pair();
+  for (int j = 0; j < cp.slave.num_nodes(); ++j) EXPECT_NEAR(cp.z[j], p, 1e-10 * p) << j;
+  EXPECT_NEAR(run.contact->contact_force().norm(), p, 1e-10 * p);
+  EXPECT_LT(run.contact->max_penetration(), 1e-12);
+}
+
+// Open defect, kept as the honest check: finer non-matching meshes (60 / 57 interface faces,
+// the predictor's 0.01 about 0.6 face deep) do not converge: the active set keeps changing
+// for 25 iterations (with 99 / 95 faces only 92 of the 100 slave nodes are active in the first
+// iteration although all penetrate by 0.01); 40 / 37 faces converge in one iteration to the
+// exact 1.0e4.
+TEST(ContactPatchScene, DISABLED_FineNonMatchingMeshesConverge) {
+  test::ContactRun run(
+      core::Config::load(std::string(FSCI_SOURCE_DIR) + "/configs/contact-patch-2d.yaml",
+                         {"fields.structure.bodies[0].mesh.cells=[60, 3]",
+                          "fields.structure.bodies[1].mesh.cells=[57, 3]"}));
+  ASSERT_TRUE(run.run());
+  EXPECT_NEAR(run.contact->contact_force().norm(), 1.0e4, 1e-10 * 1.0e4);
+}
+
 }  // namespace
 }  // namespace fsci
