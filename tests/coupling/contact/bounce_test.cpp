@@ -24,9 +24,11 @@ struct Bounce {
   double loss() const { return 1 - e_end / e0; }
 };
 
-Bounce run(double dt) {
-  test::ContactRun run(core::Config::load(std::string(FSCI_SOURCE_DIR) + "/configs/bounce-2d.yaml",
-                                          {"time.dt=" + std::to_string(dt)}));
+Bounce run(double dt, double rho_inf = 0.8) {
+  test::ContactRun run(
+      core::Config::load(std::string(FSCI_SOURCE_DIR) + "/configs/bounce-2d.yaml",
+                         {"time.dt=" + std::to_string(dt),
+                          "fields.structure.integrator.rho_inf=" + std::to_string(rho_inf)}));
   Bounce b;
   b.e0 = run.field->kinetic_energy() + run.field->strain_energy();
   const double t0 = run.scene.time.start;
@@ -66,6 +68,22 @@ TEST(Bounce, EnergyBoundedThroughImpactAndLossShrinksWithDt) {
       EXPECT_GT(prev_loss / b.loss(), 1.5) << "dt " << dt;
     }
     prev_loss = b.loss();
+  }
+}
+
+// Without numerical dissipation (rho_inf = 1) the "no growth through contact events"
+// does not hold: the energy rises through the impact (the persistent active-set switches of
+// the contact edge feed the undamped high frequencies; measured +1.95 % at dt = 0.01, +0.76 %
+// at 0.005, and in the previous session chatter with +50 % at 0.0025). An energy-consistent contact
+// time integration (a velocity update or a contact-stabilized Newmark scheme) is not done:
+// kept as the honest check, disabled.
+TEST(Bounce, DISABLED_NoEnergyGrowthWithoutNumericalDissipation) {
+  for (double dt : {0.01, 0.005}) {
+    const Bounce b = run(dt, 1.0);
+    std::printf("rho_inf 1, dt %.4f: max E / E0 - 1 = %.2e, loss %.3f %%\n", dt, b.e_max / b.e0 - 1,
+                100 * b.loss());
+    ASSERT_GT(b.touch_down, 0) << "dt " << dt;
+    EXPECT_LE(b.e_max, b.e0 * (1 + 1e-10)) << "energy grew through the impact, dt " << dt;
   }
 }
 
