@@ -25,10 +25,10 @@ struct ContactSurface {
   std::string name;
   core::CellType type = core::CellType::line2;
   int dim = 2;
-  std::vector<int> conn;                      // local node ids, cell_num_nodes(type) per face
-  std::vector<int> field_node;                // per local node: node of the field mesh, -1 if rigid
-  std::vector<std::array<int, 3>> dofs;       // per local node and component: global DOF or -1
-  Eigen::Matrix3Xd X, x;                      // reference and current coordinates
+  std::vector<int> conn;                 // local node ids, cell_num_nodes(type) per face
+  std::vector<int> field_node;           // per local node: node of the field mesh, -1 if rigid
+  std::vector<std::array<int, 3>> dofs;  // per local node and component: global DOF or -1
+  Eigen::Matrix3Xd X, x;                 // reference and current coordinates
   // Coordinates at the last accepted step (empty: the reference ones). The search sweeps every
   // face from there to x, so a face that passed through the other surface within a step (a
   // predictor moving one body deep into the other) still finds its candidates.
