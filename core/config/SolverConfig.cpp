@@ -38,6 +38,8 @@ const std::vector<std::string> kAllBlocks = {"displacement", "velocity", "pressu
 
 const std::vector<std::string> kLinearWords = {"umfpack",  "cholmod", "klu", "sparse-lu",
                                                "bicgstab", "gmres",   "cg"};
+const std::vector<std::string> kOrderingWords = {"auto",   "amd",  "metis",
+                                                 "nesdis", "best", "natural"};
 
 }  // namespace
 
@@ -58,6 +60,7 @@ LinearSolverParams parse_linear_solver(const FieldContext& ctx, const std::strin
         n.get_number("ilut_drop_tolerance", p.ilut_drop_tolerance, Range::non_negative());
     p.ilut_fill_factor = n.get_int("ilut_fill_factor", p.ilut_fill_factor, Range::closed(1, 1000));
     p.gmres_restart = n.get_int("gmres_restart", p.gmres_restart, Range::closed(1, 10000));
+    if (n.has("ordering")) ordering_from_name(n.get_word("ordering", kOrderingWords), p.ordering);
   }
   return p;
 }

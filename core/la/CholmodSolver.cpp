@@ -2,9 +2,11 @@
 
 #include <cholmod.h>
 
+#include <chrono>
 #include <string>
 #include <type_traits>
 
+#include "core/la/OpenMpRegions.hpp"
 #include "core/la/ThreadPools.hpp"
 
 namespace fsci::core {
@@ -35,6 +37,63 @@ const char* cholmod_reason(int status) {
   }
 }
 
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void set_ordering(cholmod_common& c, Ordering o) {
+  auto one = [&c](int method) {
+    c.nmethods = 1;
+    c.method[0].ordering = method;
+  };
+  switch (o) {
+    case Ordering::automatic:
+      // AMD and CHOLMOD's nested dissection, the one with the smaller factor kept. CHOLMOD's
+      // own default (AMD, METIS only when AMD's fill is large) kept AMD on the 3D cantilever at
+      // 16k DOFs: 2.2e9 flops per factorization against NESDIS's 1.6e9, 23 % more time
+      // (bench/results/structure-3d-step-profile.md). Costs one more analysis per pattern.
+      c.nmethods = 2;
+      c.method[0].ordering = CHOLMOD_AMD;
+      c.method[1].ordering = CHOLMOD_NESDIS;
+      break;
+    case Ordering::amd:
+      one(CHOLMOD_AMD);
+      break;
+    case Ordering::metis:
+      one(CHOLMOD_METIS);
+      break;
+    case Ordering::nesdis:
+      one(CHOLMOD_NESDIS);
+      break;
+    case Ordering::best:
+      c.nmethods = CHOLMOD_MAXMETHODS;
+      break;
+    case Ordering::natural:
+      one(CHOLMOD_NATURAL);
+      break;
+  }
+}
+
+const char* cholmod_ordering_word(int ordering) {
+  switch (ordering) {
+    case CHOLMOD_NATURAL:
+    case CHOLMOD_POSTORDERED:
+      return "natural";
+    case CHOLMOD_GIVEN:
+      return "given";
+    case CHOLMOD_AMD:
+      return "amd";
+    case CHOLMOD_METIS:
+      return "metis";
+    case CHOLMOD_NESDIS:
+      return "nesdis";
+    case CHOLMOD_COLAMD:
+      return "colamd";
+    default:
+      return "other";
+  }
+}
+
 [[noreturn]] void fail(const char* what, int status) {
   throw LinearSolverError(std::string("CHOLMOD ") + what + ": " + cholmod_reason(status) +
                           " (status " + std::to_string(status) + ")");
@@ -50,8 +109,9 @@ struct CholmodSolver::Impl {
   cholmod_dense* Y = nullptr;
   cholmod_dense* E = nullptr;
 
-  Impl() {
+  explicit Impl(Ordering ordering) {
     cholmod_l_start(&common);
+    set_ordering(common, ordering);
     // Supernodal only where the fronts are large enough (flops / nnz(L) >= 120, e.g. 3D
     // meshes above ~1500 DOFs). Debian's CHOLMOD opens OpenMP regions with a hard-coded 4
     // threads (CHOLMOD_OMP_NUM_THREADS) in every supernode, which on 2 shared cores costs more
@@ -77,7 +137,7 @@ struct CholmodSolver::Impl {
   }
 };
 
-CholmodSolver::CholmodSolver() : impl_(std::make_unique<Impl>()) {}
+CholmodSolver::CholmodSolver(Ordering ordering) : impl_(std::make_unique<Impl>(ordering)) {}
 CholmodSolver::~CholmodSolver() = default;
 
 void CholmodSolver::factorize(const SparseMatrix& A) {
@@ -95,14 +155,14 @@ void CholmodSolver::factorize(const SparseMatrix& A) {
     n_ = M.rows();
     Ap_.assign(M.outerIndexPtr(), M.outerIndexPtr() + n_ + 1);
     Ai_.assign(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros());
-    bool has_lower = false;
-    for (std::int64_t j = 0; j < n_ && !has_lower; ++j)
+    bool has_upper = false;
+    for (std::int64_t j = 0; j < n_ && !has_upper; ++j)
       for (std::int64_t k = Ap_[j]; k < Ap_[j + 1]; ++k)
-        if (Ai_[k] > j) {
-          has_lower = true;
+        if (Ai_[k] < j) {
+          has_upper = true;
           break;
         }
-    stype_ = has_lower ? -1 : 1;
+    stype_ = has_upper ? 1 : -1;
   }
 
   // A view of A: CHOLMOD reads p, i and x and does not write them.
@@ -120,16 +180,29 @@ void CholmodSolver::factorize(const SparseMatrix& A) {
   S.packed = 1;
 
   if (!impl_->L) {
+    const auto t0 = std::chrono::steady_clock::now();
     impl_->L = cholmod_l_analyze(&S, &c);
     if (!impl_->L) fail("analysis", c.status);
     pattern_id_ = A.pattern_id();
     // Only the supernodal path calls the BLAS; its flop count sets the threads (ThreadPools.hpp).
     flops_ = impl_->L->is_super ? c.fl : 0.0;
+    stats_.factor_flops = c.fl;
+    stats_.factor_nonzeros = c.lnz;
+    stats_.ordering_used = cholmod_ordering_word(impl_->L->ordering);
+    stats_.symbolic_seconds += seconds_since(t0);
     ++stats_.symbolic_count;
   }
 
   set_threads_for_factorization(flops_, "cholmod");
-  const int ok = cholmod_l_factorize(&S, impl_->L, &c);
+  const int omp_threads = thread_plan().openmp;
+  const auto t0 = std::chrono::steady_clock::now();
+  int ok = 0;
+  {
+    // One OpenMP thread: CHOLMOD's parallel regions run on this thread (OpenMpRegions.hpp).
+    const InlineOpenMpRegions inline_regions(omp_threads <= 1);
+    ok = cholmod_l_factorize(&S, impl_->L, &c);
+  }
+  stats_.numeric_seconds += seconds_since(t0);
   if (!ok || c.status < CHOLMOD_OK) fail("factorization", c.status);
   if (c.status == CHOLMOD_NOT_POSDEF || impl_->L->minor < static_cast<size_t>(n_)) {
     throw LinearSolverError("CHOLMOD factorization: matrix not positive definite (pivot " +
@@ -163,11 +236,13 @@ void CholmodSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   B.xtype = CHOLMOD_REAL;
   B.dtype = CHOLMOD_DOUBLE;
   cholmod_common& c = impl_->common;
+  const auto t0 = std::chrono::steady_clock::now();
   if (!cholmod_l_solve2(CHOLMOD_A, impl_->L, &B, nullptr, &impl_->X, nullptr, &impl_->Y, &impl_->E,
                         &c))
     fail("solve", c.status);
   // The result lives in X; b is fully read by now, so b and x may be the same vector.
   x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(impl_->X->x), n_);
+  stats_.solve_seconds += seconds_since(t0);
 }
 
 }  // namespace fsci::core

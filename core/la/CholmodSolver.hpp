@@ -5,9 +5,12 @@
 // condensed contact) it needs ~8x fewer flops and ~5x less memory than UMFPACK; with an
 // optimized BLAS (OpenBLAS) the supernodal path is 2-10x faster than with the reference BLAS.
 //
-// Only one triangle is read: the lower one when the pattern has entries below the diagonal
-// (stype = -1, the upper entries of a fully stored matrix are ignored, its values are assumed
-// symmetric), else the upper one (stype = 1). A's values are passed to CHOLMOD in place.
+// Only one triangle is read: the upper one when the pattern has entries above the diagonal
+// (stype = 1, the lower entries of a fully stored matrix are ignored, its values are assumed
+// symmetric), else the lower one (stype = -1). The upper triangle is CHOLMOD's cheaper input:
+// with a fill-reducing permutation it forms tril(A(p,p)) in one transpose instead of two (the
+// 3D cantilever at 16k DOFs: 5 % of a Newton step in the second transpose). A's values are
+// passed to CHOLMOD in place.
 //
 // Calling order: factorize(A) [cholmod_l_analyze when A.pattern_id() changed,
 // cholmod_l_factorize always], then any number of solve(b, x). A matrix that is not positive
@@ -23,7 +26,7 @@ namespace fsci::core {
 
 class CholmodSolver final : public LinearSolver {
  public:
-  CholmodSolver();
+  explicit CholmodSolver(Ordering ordering = Ordering::automatic);
   ~CholmodSolver() override;
   CholmodSolver(const CholmodSolver&) = delete;
   CholmodSolver& operator=(const CholmodSolver&) = delete;
@@ -32,7 +35,7 @@ class CholmodSolver final : public LinearSolver {
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
   const char* name() const override { return "cholmod"; }
 
-  // Triangle used for the current pattern: -1 lower, 1 upper (0 before the first analysis).
+  // Triangle used for the current pattern: 1 upper, -1 lower (0 before the first analysis).
   int stype() const { return stype_; }
 
  private:

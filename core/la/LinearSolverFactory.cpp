@@ -23,14 +23,23 @@ constexpr std::array<std::pair<LinearSolverKind, const char*>, 7> kNames{{
     {LinearSolverKind::cg, "cg"},
 }};
 
+constexpr std::array<std::pair<Ordering, const char*>, 6> kOrderings{{
+    {Ordering::automatic, "auto"},
+    {Ordering::amd, "amd"},
+    {Ordering::metis, "metis"},
+    {Ordering::nesdis, "nesdis"},
+    {Ordering::best, "best"},
+    {Ordering::natural, "natural"},
+}};
+
 }  // namespace
 
 std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverParams& params) {
   switch (params.kind) {
     case LinearSolverKind::umfpack:
-      return std::make_unique<UmfpackSolver>();
+      return std::make_unique<UmfpackSolver>(params.ordering);
     case LinearSolverKind::cholmod:
-      return std::make_unique<CholmodSolver>();
+      return std::make_unique<CholmodSolver>(params.ordering);
     case LinearSolverKind::klu:
       return std::make_unique<KluSolver>();
     case LinearSolverKind::sparse_lu:
@@ -57,6 +66,21 @@ bool linear_solver_kind_from_name(const std::string& word, LinearSolverKind& out
 const char* linear_solver_name(LinearSolverKind kind) {
   for (const auto& [k, name] : kNames)
     if (k == kind) return name;
+  return "unknown";
+}
+
+bool ordering_from_name(const std::string& word, Ordering& out) {
+  for (const auto& [o, name] : kOrderings)
+    if (word == name) {
+      out = o;
+      return true;
+    }
+  return false;
+}
+
+const char* ordering_name(Ordering ordering) {
+  for (const auto& [o, name] : kOrderings)
+    if (o == ordering) return name;
   return "unknown";
 }
 

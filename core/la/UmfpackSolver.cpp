@@ -3,6 +3,7 @@
 #include <umfpack.h>
 
 #include <algorithm>
+#include <chrono>
 #include <string>
 #include <type_traits>
 
@@ -51,6 +52,37 @@ const char* umfpack_reason(SuiteSparse_long status) {
   }
 }
 
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// UMFPACK_ORDERING for an ordering. CHOLMOD's nested dissection (nesdis) is not one of
+// UMFPACK's: METIS's is the nearest, so a scene whose solver the field chooses keeps working.
+double umfpack_ordering(Ordering o) {
+  switch (o) {
+    case Ordering::automatic:
+    case Ordering::amd:
+      return UMFPACK_ORDERING_AMD;
+    case Ordering::metis:
+    case Ordering::nesdis:
+      return UMFPACK_ORDERING_METIS;
+    case Ordering::best:
+      return UMFPACK_ORDERING_BEST;
+    case Ordering::natural:
+      break;
+  }
+  return UMFPACK_ORDERING_NONE;
+}
+
+const char* umfpack_ordering_word(double used) {
+  const int u = static_cast<int>(used);
+  return u == UMFPACK_ORDERING_AMD       ? "amd"
+         : u == UMFPACK_ORDERING_METIS   ? "metis"
+         : u == UMFPACK_ORDERING_NONE    ? "natural"
+         : u == UMFPACK_ORDERING_CHOLMOD ? "cholmod"
+                                         : "other";
+}
+
 [[noreturn]] void fail(const char* what, SuiteSparse_long status) {
   throw LinearSolverError(std::string("UMFPACK ") + what + ": " + umfpack_reason(status) +
                           " (status " + std::to_string(status) + ")");
@@ -58,8 +90,10 @@ const char* umfpack_reason(SuiteSparse_long status) {
 
 }  // namespace
 
-UmfpackSolver::UmfpackSolver() : control_(UMFPACK_CONTROL), info_(UMFPACK_INFO) {
+UmfpackSolver::UmfpackSolver(Ordering ordering) : control_(UMFPACK_CONTROL), info_(UMFPACK_INFO) {
   umfpack_dl_defaults(control_.data());
+  // AMD is UMFPACK's default ("auto"): with the symmetric strategy below it orders A + A'.
+  control_[UMFPACK_ORDERING] = umfpack_ordering(ordering);
   control_[UMFPACK_PRL] = 0;  // failures are reported by exceptions, not printed
   // Finite-element patterns are structurally symmetric (built from the cell connectivity), but
   // the automatic choice falls back to the unsymmetric strategy (COLAMD) when more than 10 % of
@@ -105,6 +139,7 @@ void UmfpackSolver::factorize(const SparseMatrix& A) {
     Wi_.resize(static_cast<size_t>(n_));
     W_.resize(static_cast<size_t>(5 * n_));  // 5 n: with iterative refinement
     // Values are not passed: the analysis then depends on the pattern only, as its reuse assumes.
+    const auto t0 = std::chrono::steady_clock::now();
     const SuiteSparse_long status = umfpack_dl_symbolic(n_, n_, Ap_.data(), Ai_.data(), nullptr,
                                                         &symbolic_, control_.data(), info_.data());
     if (status != UMFPACK_OK) {
@@ -118,10 +153,15 @@ void UmfpackSolver::factorize(const SparseMatrix& A) {
     flops_ = info_[UMFPACK_STRATEGY_USED] == UMFPACK_STRATEGY_SYMMETRIC
                  ? info_[UMFPACK_SYMMETRIC_FLOPS]
                  : info_[UMFPACK_FLOPS_ESTIMATE];
+    stats_.factor_flops = flops_;
+    stats_.factor_nonzeros = info_[UMFPACK_LNZ_ESTIMATE] + info_[UMFPACK_UNZ_ESTIMATE];
+    stats_.ordering_used = umfpack_ordering_word(info_[UMFPACK_ORDERING_USED]);
+    stats_.symbolic_seconds += seconds_since(t0);
     ++stats_.symbolic_count;
   }
 
   set_threads_for_factorization(flops_, "umfpack");
+  const auto t0 = std::chrono::steady_clock::now();
   Ax_.assign(M.valuePtr(), M.valuePtr() + M.nonZeros());
   const SuiteSparse_long status = umfpack_dl_numeric(Ap_.data(), Ai_.data(), Ax_.data(), symbolic_,
                                                      &numeric_, control_.data(), info_.data());
@@ -131,6 +171,7 @@ void UmfpackSolver::factorize(const SparseMatrix& A) {
     fail("numeric factorization", status);
   }
   if (info_[UMFPACK_FLOPS] > 0) flops_ = info_[UMFPACK_FLOPS];  // measured: for the next ones
+  stats_.numeric_seconds += seconds_since(t0);
   ++stats_.numeric_count;
 }
 
@@ -143,10 +184,12 @@ void UmfpackSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
     rhs = rhs_.data();
   }
   x.resize(n_);
+  const auto t0 = std::chrono::steady_clock::now();
   const SuiteSparse_long status =
       umfpack_dl_wsolve(UMFPACK_A, Ap_.data(), Ai_.data(), Ax_.data(), x.data(), rhs, numeric_,
                         control_.data(), info_.data(), Wi_.data(), W_.data());
   if (status != UMFPACK_OK) fail("solve", status);
+  stats_.solve_seconds += seconds_since(t0);
 }
 
 }  // namespace fsci::core

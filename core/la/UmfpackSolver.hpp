@@ -16,7 +16,7 @@ namespace fsci::core {
 
 class UmfpackSolver final : public LinearSolver {
  public:
-  UmfpackSolver();
+  explicit UmfpackSolver(Ordering ordering = Ordering::automatic);
   ~UmfpackSolver() override;
   UmfpackSolver(const UmfpackSolver&) = delete;
   UmfpackSolver& operator=(const UmfpackSolver&) = delete;

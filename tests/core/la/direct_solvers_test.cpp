@@ -209,7 +209,7 @@ TEST(Cholmod, ReadsWhicheverTriangleIsStored) {
   CholmodSolver s_full;
   s_full.factorize(full);
   s_full.solve(b, x_full);
-  EXPECT_EQ(s_full.stype(), -1);
+  EXPECT_EQ(s_full.stype(), 1);  // the upper triangle: one transpose fewer per factorization
 
   for (Storage st : {Storage::lower, Storage::upper}) {
     SparseMatrix A;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "core/la/CholmodSolver.hpp"
+#include "core/la/OpenMpRegions.hpp"
 #include "core/la/ThreadPools.hpp"
 
 namespace fsci::core {
@@ -183,28 +184,15 @@ TEST(ThreadPools, CholmodOpenmpRegionsStayOnTheCallingThread) {
   SparseMatrix A;
   laplacian_3d(A, 24);  // 13824 equations, supernodal
   const int before = tasks_of_this_process();
+  const long regions = inlined_openmp_regions();
   {
     CholmodSolver s;
     s.factorize(A);
   }
-  const int capped = tasks_of_this_process();
-  EXPECT_EQ(capped, before) << "CHOLMOD started OpenMP threads despite the cap";
-  // The control: without the cap, the same factorization starts CHOLMOD's hard-coded team
-  // (otherwise the assertion above proves nothing). The cache in ThreadPools keeps the pools
-  // as they are now, since the plan's counts do not change.
-  auto set_dynamic = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_dynamic"));
-  auto set_num = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_num_threads"));
-  ASSERT_TRUE(set_dynamic && set_num);
-  set_dynamic(0);
-  set_num(4);
-  {
-    CholmodSolver s;
-    s.factorize(A);
-  }
-  const int uncapped = tasks_of_this_process();
-  configure_threads({1, "test"});  // back to the cap for whatever runs next in this process
-  if (uncapped == capped) GTEST_SKIP() << "CHOLMOD opened no OpenMP region on this matrix";
-  EXPECT_GT(uncapped, capped);
+  EXPECT_EQ(tasks_of_this_process(), before) << "CHOLMOD started OpenMP threads despite the cap";
+  // The regions were opened and ran on this thread (openmp_regions_test.cpp is the control:
+  // outside that scope the same entry point starts a team).
+  EXPECT_GT(inlined_openmp_regions(), regions);
 }
 
 }  // namespace

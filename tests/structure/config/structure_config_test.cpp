@@ -197,6 +197,19 @@ TEST(StructureConfig, CholmodNeedsSymmetricTangent) {
                "cholmod needs a symmetric tangent", 27);
 }
 
+// solver.linear.ordering: a word of the list (docs/config/README.md, Orderings), per field or
+// shared; anything else is an error at its line.
+TEST(StructureConfig, LinearSolverOrdering) {
+  EXPECT_EQ(parse(kScene).linear.ordering, core::Ordering::automatic);
+  EXPECT_EQ(parse(kScene + "solver:\n  linear: {ordering: nesdis}\n").linear.ordering,
+            core::Ordering::nesdis);
+  EXPECT_EQ(parse(kScene + "solver:\n  linear: {ordering: amd}\n  structure: {linear: "
+                           "{ordering: metis}}\n")
+                .linear.ordering,
+            core::Ordering::metis);
+  expect_error(kScene + "solver:\n  linear: {ordering: nested}\n", "nesdis", 27);
+}
+
 TEST(StructureConfig, MonitorPointOutsideMesh) {
   expect_error(replace(kScene, "point: [2, 0.5]", "point: [2.5, 0.5]"), "outside", 22);
 }
