@@ -93,3 +93,21 @@ def run_measured(cmd, cwd, env, timeout):
         sys.exit(f"command failed ({p.returncode}): {' '.join(cmd)}\n{err}")
     return {"wall": wall, "user": ru.ru_utime, "sys": ru.ru_stime, "minflt": ru.ru_minflt,
             "majflt": ru.ru_majflt, "nvcsw": ru.ru_nvcsw, "nivcsw": ru.ru_nivcsw}
+
+
+def run_with_usage(cmd, env, log, cwd=None):
+    """As run(), and returns (output, usage): the command's stdout and stderr together, and its
+    wall time (measured here), user and system CPU time and minor page faults (wait4)."""
+    log.append(f"$ {' '.join(shown_arg(a) for a in cmd)}   [load before: {load_average()}]")
+    t0 = time.perf_counter()
+    p = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                         text=True)
+    out = p.stdout.read()
+    _, status, ru = os.wait4(p.pid, 0)
+    wall = time.perf_counter() - t0
+    code = os.waitstatus_to_exitcode(status)
+    log.append(f"  exit {code}, load after: {load_average()}")
+    if code != 0:
+        sys.stderr.write(out)
+        sys.exit(f"command failed: {' '.join(cmd)}")
+    return out, {"wall": wall, "user": ru.ru_utime, "sys": ru.ru_stime, "minflt": ru.ru_minflt}
