@@ -399,8 +399,9 @@ int bench_accuracy(const std::vector<std::string>& args) {
          : kind == Refine::step ? "dt"
                                 : "1/value") +
         ") between runs that differ only in it: with a given reference p = ln(e_coarse/e_fine) / "
-        "ln(h_coarse/h_fine), against the finest run from three successive values; richardson = "
-        "q + (q - q_coarse) / (r^p - 1)");
+        "ln(h_coarse/h_fine), against the finest run from three successive values (constant "
+        "ratio r); richardson = q + (q - q_coarse) / (r^p - 1) with p from the three values "
+        "ending at the run (not from the reference)");
   notes.push_back(std::string("pareto: the quantities for which no other run is both at most as "
                               "costly and at most as wrong (cost: ") +
                   (o.cost == "dofs" ? "DOFs" : "wall time") + ")");

@@ -60,20 +60,21 @@ QuantityStudy analyse_quantity(const std::vector<StudyRow>& rows, int qi, double
         const int i = g[k], im = g[k - 1];
         const double r = rows[im].h / rows[i].h;
         if (!(r > 1)) continue;
-        double p = NAN;
-        if (exact) {
-          p = std::log(std::abs(s.error[im]) / std::abs(s.error[i])) / std::log(r);
-        } else if (k >= 2) {
+        // From three successive values: needs no reference (and is what Richardson uses, so
+        // that the extrapolation is not the reference given back).
+        double p3 = NAN;
+        if (k >= 2) {
           const int imm = g[k - 2];
-          p = std::log(std::abs(rows[im].q[qi] - rows[imm].q[qi]) /
-                       std::abs(rows[i].q[qi] - rows[im].q[qi])) /
-              std::log(r);
+          p3 = std::log(std::abs(rows[im].q[qi] - rows[imm].q[qi]) /
+                        std::abs(rows[i].q[qi] - rows[im].q[qi])) /
+               std::log(r);
         }
-        if (!std::isfinite(p)) continue;
-        s.order[i] = p;
-        if (p > 0) {
+        const double p =
+            exact ? std::log(std::abs(s.error[im]) / std::abs(s.error[i])) / std::log(r) : p3;
+        if (std::isfinite(p)) s.order[i] = p;
+        if (std::isfinite(p3) && p3 > 0) {
           const double qf = rows[i].q[qi], qc = rows[im].q[qi];
-          s.richardson[i] = qf + (qf - qc) / (std::pow(r, p) - 1);
+          s.richardson[i] = qf + (qf - qc) / (std::pow(r, p3) - 1);
         }
       }
     }

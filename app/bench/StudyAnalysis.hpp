@@ -40,7 +40,8 @@ struct QuantityStudy {
 //   p = ln(|q_{i-1}-q_{i-2}| / |q_i-q_{i-1}|) / ln r,
 // and the reference run itself is left off the Pareto front. Successive = rows that differ only
 // in `refine_key` (-1: no orders), ordered by decreasing h. Richardson: q_i + (q_i -
-// q_{i-1}) / (r^p - 1) with the order p observed at run i.
+// q_{i-1}) / (r^p - 1) with p from the three values ending at run i (never from the
+// reference, which would only give the reference back), so it needs a third run.
 QuantityStudy analyse_quantity(const std::vector<StudyRow>& rows, int qi, double reference,
                                bool exact, int refine_key, int reference_run);
 
