@@ -5,7 +5,7 @@
 // amplitude = (max - min)/2 of the last period; tests/support/PeriodicStats.hpp), each within 5 %.
 // The mean of uy_A and of the lift is near zero beside its amplitude (published codes differ by up
 // to 40 % in it, see the solids4foam FSI3 case), so it is compared within 5 % of the amplitude
-// instead. These runs take tens of minutes of one core each.
+// instead. Each run takes about 15 minutes of CPU time here (over an hour of wall time under load).
 #include <gtest/gtest.h>
 
 #include <cmath>
