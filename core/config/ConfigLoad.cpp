@@ -11,8 +11,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <yaml-cpp/eventhandler.h>
 
 #include "core/config/Config.hpp"
 #include "core/config/ConfigState.hpp"
@@ -59,6 +61,55 @@ std::optional<YAML::Mark> unclosed_bracket(const std::string& text, size_t end) 
   }
   if (open.empty()) return std::nullopt;
   return open.back();
+}
+
+// Records where each YAML document starts (its first node, else its start marker); the nodes
+// themselves come from YAML::Load.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    starts.push_back(mark);
+    content_ = false;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  bool content_ = false;
+  void node(const YAML::Mark& m) {
+    if (!content_ && !starts.empty()) starts.back() = m;
+    content_ = true;
+  }
+};
+
+// The first YAML document of `text`, and where a second one starts (if any). Not YAML::LoadAll:
+// yaml-cpp 0.7's LoadAll never returns on a ',' at the top level (", a": every document it
+// reads there is empty and consumes nothing; found by fuzz/fuzz_config), so at most two
+// documents are read.
+YAML::Node first_document(const std::string& text, std::optional<YAML::Mark>& second) {
+  YAML::Node first = YAML::Load(text);
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts docs;
+  if (parser.HandleNextDocument(docs) && parser.HandleNextDocument(docs) && docs.starts.size() > 1)
+    second = docs.starts[1];
+  return first;
 }
 
 InputError parse_error(const std::string& file, const std::string& text,
@@ -319,21 +370,28 @@ Config Config::from_string(const std::string& text, const std::string& name,
   auto s = std::make_shared<detail::ConfigState>();
   s->file = name;
   s->overrides = overrides;
-  std::vector<YAML::Node> docs;
+  YAML::Node doc;
+  std::optional<YAML::Mark> second;
   try {
-    docs = YAML::LoadAll(text);
+    doc = first_document(text, second);
   } catch (const YAML::ParserException& e) {
     throw parse_error(name, text, e);
   } catch (const YAML::Exception& e) {
     throw InputError(at_mark(name, e.mark), "invalid YAML: " + e.msg);
   }
-  if (docs.size() > 1)
-    throw InputError(at_mark(name, docs[1].Mark()),
-                     "expected one YAML document, found a second one (remove the '---')");
-  if (docs.empty() || docs[0].IsNull())
+  if (second) {
+    // A document marker at the start of a line, or text yaml-cpp cannot place (a stray ',').
+    const bool marker = text.rfind("---", 0) == 0 || text.find("\n---") != std::string::npos ||
+                        text.rfind("...", 0) == 0 || text.find("\n...") != std::string::npos;
+    throw InputError(at_mark(name, *second),
+                     marker ? "expected one YAML document, found a second one (remove the '---')"
+                            : "invalid YAML: text outside any 'key: value' line (a ',' outside "
+                              "[...] or {...}?)");
+  }
+  if (!doc || doc.IsNull())
     s->root.reset(YAML::Node(YAML::NodeType::Map));
   else
-    s->root.reset(docs[0]);
+    s->root.reset(doc);
   if (!s->root.IsMap())
     throw InputError(
         at_mark(name, s->root.Mark()),

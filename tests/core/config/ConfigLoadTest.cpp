@@ -250,5 +250,16 @@ TEST(ConfigResolved, RoundTripGivesTheSameValues) {
   EXPECT_EQ(read_values(Config::load(file)), first);
 }
 
+// Found by fuzz/fuzz_config: yaml-cpp 0.7's LoadAll never returns on a ',' at the top level, so
+// `fsci check` on such a file hung. It is an error at the comma now, at once.
+TEST(ConfigLoad, StrayCommaAtTheTopLevelIsAnErrorNotAHang) {
+  EXPECT_EQ(load_error(", a"),
+            "bad.yaml:1:1: error: invalid YAML: text outside any 'key: value' "
+            "line (a ',' outside [...] or {...}?)");
+  EXPECT_NE(load_error("   , c_l").find("invalid YAML"), std::string::npos);
+  EXPECT_NE(load_error("a: 1\nb: 2\n, c\n").find("bad.yaml:"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace fsci::core
+
