@@ -2,6 +2,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/util/WordTable.hpp"
 #include "coupling/acceleration/Acceleration.hpp"
 #include "coupling/acceleration/AitkenRelaxation.hpp"
 #include "coupling/acceleration/ConstantRelaxation.hpp"
@@ -40,18 +41,11 @@ constexpr std::pair<AccelerationKind, const char*> kWords[] = {
 }
 
 const char* acceleration_word(AccelerationKind kind) {
-  for (const auto& [k, w] : kWords)
-    if (k == kind) return w;
-  return "?";
+  return core::word_of(kWords, kind);
 }
 
 bool acceleration_from_word(const std::string& word, AccelerationKind& out) {
-  for (const auto& [k, w] : kWords)
-    if (word == w) {
-      out = k;
-      return true;
-    }
-  return false;
+  return core::kind_of(kWords, word, out);
 }
 
 }  // namespace fsci::coupling

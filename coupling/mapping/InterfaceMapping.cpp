@@ -3,6 +3,8 @@
 
 #include <limits>
 
+#include "core/util/WordTable.hpp"
+
 namespace fsci::coupling {
 
 namespace {
@@ -59,18 +61,11 @@ InterfaceMapping build_mapping(const MappingParams& p, const core::InterfaceSurf
 }
 
 const char* mapping_word(MappingKind kind) {
-  for (const auto& [k, w] : kWords)
-    if (k == kind) return w;
-  return "?";
+  return core::word_of(kWords, kind);
 }
 
 bool mapping_from_word(const std::string& word, MappingKind& out) {
-  for (const auto& [k, w] : kWords)
-    if (word == w) {
-      out = k;
-      return true;
-    }
-  return false;
+  return core::kind_of(kWords, word, out);
 }
 
 }  // namespace fsci::coupling

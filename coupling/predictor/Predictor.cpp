@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "core/util/WordTable.hpp"
 #include "coupling/CheckpointData.hpp"
 
 namespace fsci::coupling {
@@ -51,18 +52,11 @@ constexpr std::pair<PredictorKind, const char*> kWords[] = {
 }
 
 const char* predictor_word(PredictorKind kind) {
-  for (const auto& [k, w] : kWords)
-    if (k == kind) return w;
-  return "?";
+  return core::word_of(kWords, kind);
 }
 
 bool predictor_from_word(const std::string& word, PredictorKind& out) {
-  for (const auto& [k, w] : kWords)
-    if (word == w) {
-      out = k;
-      return true;
-    }
-  return false;
+  return core::kind_of(kWords, word, out);
 }
 
 }  // namespace fsci::coupling
