@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/ClampedBox.hpp"
 #include "core/fem/Quadrature.hpp"
 #include "core/log/Log.hpp"
 #include "core/mesh/generators/Shapes.hpp"
@@ -215,25 +216,7 @@ struct SolverStudyOptions {
 
 // A 4 x 1 x 1 box, 4n x n x n hex8 cells, clamped at x = 0, a dead shear traction at x = 4.
 structure::StructureConfig cantilever_config(int n) {
-  structure::StructureConfig c;
-  c.dim = 3;
-  structure::BodyConfig b;
-  b.mesh = core::make_box({0, 0, 0}, {4, 1, 1}, {4 * n, n, n}, CellType::hex8);
-  b.material.model = structure::MaterialModel::neo_hooke;
-  b.material.elastic = {1.0, 0.3};
-  c.bodies.push_back(std::move(b));
-  structure::DirichletConfig dc;
-  dc.boundary = {0, "xmin", true};
-  dc.components = {0, 1, 2};
-  dc.values.assign(3, structure::ScalarFunction(0.0));
-  c.dirichlet.push_back(dc);
-  structure::NeumannConfig nc;
-  nc.boundary = {0, "xmax", true};
-  nc.traction = structure::VectorFunction(std::array<structure::ScalarFunction, 3>{
-      structure::ScalarFunction(0.0), structure::ScalarFunction(0.0),
-      structure::ScalarFunction(-1e-3)});
-  c.neumann.push_back(nc);
-  return c;
+  return bench::clamped_box(4, 4 * n, n, 1.0, structure::ScalarFunction(-1e-3));
 }
 
 struct SolverTiming {

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/ClampedBox.hpp"
 #include "core/la/LinearSolver.hpp"
 #include "core/la/OpenMpRegions.hpp"
 #include "core/la/ThreadPools.hpp"
@@ -66,25 +67,8 @@ Usage& operator+=(Usage& a, const Usage& b) {
 }
 
 structure::StructureConfig peer_cantilever(int n) {
-  structure::StructureConfig c;
-  c.dim = 3;
-  structure::BodyConfig b;
-  b.mesh = core::make_box({0, 0, 0}, {10, 1, 1}, {8 * n, n, n}, core::CellType::hex8);
-  b.material.model = structure::MaterialModel::neo_hooke;
-  b.material.elastic = {1000.0, 0.3};
-  c.bodies.push_back(std::move(b));
-  structure::DirichletConfig dc;
-  dc.boundary = {0, "xmin", true};
-  dc.components = {0, 1, 2};
-  dc.values.assign(3, structure::ScalarFunction(0.0));
-  c.dirichlet.push_back(dc);
-  structure::NeumannConfig nc;
-  nc.boundary = {0, "xmax", true};
-  nc.traction = structure::VectorFunction(std::array<structure::ScalarFunction, 3>{
-      structure::ScalarFunction(0.0), structure::ScalarFunction(0.0),
-      structure::ScalarFunction(core::Expression("-2*t"))});
-  c.neumann.push_back(nc);
-  return c;
+  return bench::clamped_box(10, 8 * n, n, 1000.0,
+                            structure::ScalarFunction(core::Expression("-2*t")));
 }
 
 // One Newton iteration's phases.

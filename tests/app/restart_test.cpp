@@ -2,20 +2,22 @@
 // state as a run never stopped — bitwise, for every state vector and every monitor value.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
-#include <cstring>
 #include <thread>
 
 #include "core/io/Checkpoint.hpp"
 #include "core/io/CsvMonitor.hpp"
+#include "support/ChildRun.hpp"
 #include "support/RunApp.hpp"
 
 namespace fs = std::filesystem;
+using fsci::test::count_lines;
+using fsci::test::expect_bitwise_equal_checkpoints;
 using fsci::test::run_app;
 using fsci::test::scratch_dir;
+using fsci::test::spawn_app;
+using fsci::test::wait_exit;
 
 namespace {
 
@@ -30,14 +32,6 @@ std::string set_args() {
   return s;
 }
 
-int count_lines(const fs::path& p) {
-  std::ifstream f(p);
-  int n = 0;
-  std::string line;
-  while (std::getline(f, line)) ++n;
-  return n;
-}
-
 }  // namespace
 
 TEST(Restart, KilledRunRestartsToTheSameFinalState) {
@@ -46,29 +40,20 @@ TEST(Restart, KilledRunRestartsToTheSameFinalState) {
   ASSERT_EQ(ref.exit_code, 0) << ref.err;
 
   // Start the same run and kill it once a few checkpoints have been written.
-  std::vector<std::string> args = {FSCI_APP, "run", kScene, "-q", "-o", (dir / "killed").string()};
+  std::vector<std::string> args = {"run", kScene, "-q", "-o", (dir / "killed").string()};
   for (const auto& a : kSet) {
     args.push_back("--set");
     args.push_back(a);
   }
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
+  const pid_t pid = spawn_app(args);
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    execv(FSCI_APP, argv.data());
-    _exit(127);
-  }
   const fs::path monitor = dir / "killed" / "monitor.csv";
   const auto start = std::chrono::steady_clock::now();
   while (count_lines(monitor) < 400 &&
          std::chrono::steady_clock::now() - start < std::chrono::seconds(120))
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   kill(pid, SIGKILL);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+  ASSERT_EQ(wait_exit(pid), -SIGKILL) << "the run finished before it could be killed";
   const int rows_at_kill = count_lines(monitor) - 1;
   const auto cp_at_kill = fsci::core::Checkpoint::read((dir / "killed" / "checkpoint.h5").string());
   EXPECT_GT(cp_at_kill.step, 0);
@@ -79,19 +64,8 @@ TEST(Restart, KilledRunRestartsToTheSameFinalState) {
   EXPECT_NE(fsci::test::read_text(dir / "killed" / "run.log").find("restarting from step"),
             std::string::npos);
 
-  const auto a = fsci::core::Checkpoint::read((dir / "ref" / "checkpoint.h5").string());
-  const auto b = fsci::core::Checkpoint::read((dir / "killed" / "checkpoint.h5").string());
-  EXPECT_EQ(a.step, 2500);
-  EXPECT_EQ(a.step, b.step);
-  EXPECT_EQ(a.time, b.time);
-  ASSERT_EQ(a.vectors.size(), b.vectors.size());
-  ASSERT_FALSE(a.vectors.empty());
-  for (const auto& [name, va] : a.vectors) {
-    const auto& vb = b.vector(name);
-    ASSERT_EQ(va.size(), vb.size()) << name;
-    EXPECT_EQ(std::memcmp(va.data(), vb.data(), sizeof(double) * va.size()), 0)
-        << name << " differs after restart (max diff " << (va - vb).cwiseAbs().maxCoeff() << ")";
-  }
+  EXPECT_EQ(fsci::core::Checkpoint::read((dir / "ref" / "checkpoint.h5").string()).step, 2500);
+  expect_bitwise_equal_checkpoints(dir / "ref" / "checkpoint.h5", dir / "killed" / "checkpoint.h5");
 
   // The monitor has every step exactly once, with the same values (wall time aside).
   const auto ma = fsci::core::read_csv((dir / "ref" / "monitor.csv").string());

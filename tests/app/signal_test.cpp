@@ -2,24 +2,25 @@
 // checkpoint of it, flushes run.log and the monitor, says so and exits 130 / 143; the run
 // restarts from that checkpoint to the same final state as a run never stopped. A second SIGINT
 // stops at once.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
-#include <cstring>
 #include <thread>
 
 #include "core/io/Checkpoint.hpp"
 #include "core/io/CsvMonitor.hpp"
+#include "support/ChildRun.hpp"
 #include "support/RunApp.hpp"
 
 namespace fs = std::filesystem;
+using fsci::test::expect_bitwise_equal_checkpoints;
 using fsci::test::read_text;
 using fsci::test::run_app;
 using fsci::test::scratch_dir;
+using fsci::test::spawn_app;
+using fsci::test::wait_exit;
+using fsci::test::wait_for_rows;
 
 namespace {
 
@@ -34,54 +35,18 @@ std::string set_args() {
   return s;
 }
 
-int count_lines(const fs::path& p) {
-  std::ifstream f(p);
-  int n = 0;
-  std::string line;
-  while (std::getline(f, line)) ++n;
-  return n;
-}
-
 // Starts `fsci run` of the scene (kSet, then `more_sets`) into dir/name, stdout and stderr to
 // dir/name.stdout|stderr.
 pid_t start_run(const fs::path& dir, const std::string& name,
                 const std::vector<std::string>& more_sets = {}) {
-  std::vector<std::string> args = {FSCI_APP, "run", kScene, "-o", (dir / name).string()};
+  std::vector<std::string> args = {"run", kScene, "-o", (dir / name).string()};
   std::vector<std::string> sets = kSet;
   sets.insert(sets.end(), more_sets.begin(), more_sets.end());
   for (const auto& a : sets) {
     args.push_back("--set");
     args.push_back(a);
   }
-  const std::string out = (dir / (name + ".stdout")).string();
-  const std::string err = (dir / (name + ".stderr")).string();
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fo = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int fe = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fo < 0 || fe < 0 || dup2(fo, 1) < 0 || dup2(fe, 2) < 0) _exit(126);
-    execv(FSCI_APP, argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-// Waits until the run's monitor has `rows` data rows (or two minutes passed).
-void wait_for_rows(const fs::path& monitor, int rows) {
-  const auto start = std::chrono::steady_clock::now();
-  while (count_lines(monitor) < rows + 1 &&
-         std::chrono::steady_clock::now() - start < std::chrono::seconds(120))
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-}
-
-// The exit code of a finished child, or -signal when a signal killed it.
-int wait_exit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  return spawn_app(args, dir / (name + ".stdout"), dir / (name + ".stderr"));
 }
 
 // The checkpoint of a stopped run is the last step in its monitor: no step is lost.
@@ -120,19 +85,9 @@ TEST(Signals, SigintCheckpointsTheLastStepAndTheRestartEndsLikeAnUninterruptedRu
 
   auto rst = run_app("run '" + kScene + "' -q -o stopped --restart" + set_args(), dir);
   ASSERT_EQ(rst.exit_code, 0) << rst.err;
-  const auto a = fsci::core::Checkpoint::read((dir / "ref" / "checkpoint.h5").string());
-  const auto b = fsci::core::Checkpoint::read((dir / "stopped" / "checkpoint.h5").string());
-  EXPECT_EQ(a.step, 2500);
-  EXPECT_EQ(a.step, b.step);
-  EXPECT_EQ(a.time, b.time);
-  ASSERT_FALSE(a.vectors.empty());
-  for (const auto& [name, va] : a.vectors) {
-    const auto& vb = b.vector(name);
-    ASSERT_EQ(va.size(), vb.size()) << name;
-    EXPECT_EQ(std::memcmp(va.data(), vb.data(), sizeof(double) * va.size()), 0)
-        << name << " differs after the restart (max diff " << (va - vb).cwiseAbs().maxCoeff()
-        << ")";
-  }
+  EXPECT_EQ(fsci::core::Checkpoint::read((dir / "ref" / "checkpoint.h5").string()).step, 2500);
+  expect_bitwise_equal_checkpoints(dir / "ref" / "checkpoint.h5",
+                                   dir / "stopped" / "checkpoint.h5");
   const auto ma = fsci::core::read_csv((dir / "ref" / "monitor.csv").string());
   const auto mb = fsci::core::read_csv((dir / "stopped" / "monitor.csv").string());
   ASSERT_EQ(mb.rows.size(), ma.rows.size());

@@ -6,60 +6,28 @@
 
 #include <cmath>
 
-#include "core/io/CsvMonitor.hpp"
-#include "support/RunApp.hpp"
+#include "support/SceneRun.hpp"
 
-using fsci::test::run_app;
-using fsci::test::scratch_dir;
+using fsci::test::first_step_residuals;
+using fsci::test::last;
+using fsci::test::run_scene;
+using fsci::test::SceneRun;
 
 namespace {
 
 // Turek & Hron (2006), FSI1, finest level (their table; tip displacement in m, forces in N/m).
 constexpr double kUxA = 0.0227e-3, kUyA = 0.8209e-3, kDrag = 14.295, kLift = 0.7638;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string err;
-  fsci::core::CsvTable monitor, residuals;
-};
-
-Outcome run(const std::string& scene, const std::string& name, const std::string& args) {
-  const auto dir = scratch_dir("monolithic_" + name);
-  const auto r = run_app("run '" + std::string(FSCI_SOURCE_DIR) + "/configs/" + scene +
-                             "' -q -o out --set output.fields=false " + args,
-                         dir);
-  Outcome out;
-  out.exit_code = r.exit_code;
-  out.err = r.err;
-  if (r.exit_code == 0) {
-    out.monitor = fsci::core::read_csv((dir / "out" / "monitor.csv").string());
-    out.residuals = fsci::core::read_csv((dir / "out" / "coupling.csv").string());
-  }
-  return out;
-}
-
-double last(const fsci::core::CsvTable& t, const std::string& column) {
-  return t.rows.back()[t.column(column)];
-}
-
-// The relative residuals of step 1, iteration by iteration.
-std::vector<double> first_step_residuals(const fsci::core::CsvTable& t) {
-  std::vector<double> r;
-  for (const auto& row : t.rows)
-    if (row[t.column("step")] == 1) r.push_back(row[t.column("residual")]);
-  return r;
-}
-
 }  // namespace
 
 TEST(Monolithic, WithoutShapeDerivativesLinearToTheSameState) {
-  const Outcome exact =
-      run("turek-hron-fsi1.yaml", "fsi1_sd", "--set coupling.algorithm=monolithic");
+  const SceneRun exact = run_scene("turek-hron-fsi1.yaml", "monolithic_fsi1_sd",
+                                   "--set coupling.algorithm=monolithic");
   ASSERT_EQ(exact.exit_code, 0) << exact.err;
-  const Outcome inexact = run("turek-hron-fsi1.yaml", "fsi1_nosd",
-                              "--set coupling.algorithm=monolithic"
-                              " --set coupling.monolithic.shape_derivatives=false"
-                              " --set coupling.monolithic.max_iterations=200");
+  const SceneRun inexact = run_scene("turek-hron-fsi1.yaml", "monolithic_fsi1_nosd",
+                                     "--set coupling.algorithm=monolithic"
+                                     " --set coupling.monolithic.shape_derivatives=false"
+                                     " --set coupling.monolithic.max_iterations=200");
   ASSERT_EQ(inexact.exit_code, 0) << inexact.err;
   EXPECT_GT(last(inexact.monitor, "coupling_iterations"),
             last(exact.monitor, "coupling_iterations") + 2);

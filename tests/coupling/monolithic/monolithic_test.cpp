@@ -8,56 +8,26 @@
 
 #include <cmath>
 
-#include "core/io/CsvMonitor.hpp"
-#include "support/RunApp.hpp"
+#include "support/SceneRun.hpp"
 
-using fsci::test::run_app;
-using fsci::test::scratch_dir;
+using fsci::test::first_step_residuals;
+using fsci::test::last;
+using fsci::test::run_scene;
+using fsci::test::SceneRun;
 
 namespace {
 
 // Turek & Hron (2006), FSI1, finest level (their table; tip displacement in m, forces in N/m).
 constexpr double kUxA = 0.0227e-3, kUyA = 0.8209e-3, kDrag = 14.295, kLift = 0.7638;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string err;
-  fsci::core::CsvTable monitor, residuals;
-};
-
-Outcome run(const std::string& scene, const std::string& name, const std::string& args) {
-  const auto dir = scratch_dir("monolithic_" + name);
-  const auto r = run_app("run '" + std::string(FSCI_SOURCE_DIR) + "/configs/" + scene +
-                             "' -q -o out --set output.fields=false " + args,
-                         dir);
-  Outcome out;
-  out.exit_code = r.exit_code;
-  out.err = r.err;
-  if (r.exit_code == 0) {
-    out.monitor = fsci::core::read_csv((dir / "out" / "monitor.csv").string());
-    out.residuals = fsci::core::read_csv((dir / "out" / "coupling.csv").string());
-  }
-  return out;
-}
-
-double last(const fsci::core::CsvTable& t, const std::string& column) {
-  return t.rows.back()[t.column(column)];
-}
-
-// The relative residuals of step 1, iteration by iteration.
-std::vector<double> first_step_residuals(const fsci::core::CsvTable& t) {
-  std::vector<double> r;
-  for (const auto& row : t.rows)
-    if (row[t.column("step")] == 1) r.push_back(row[t.column("residual")]);
-  return r;
-}
-
 }  // namespace
 
 TEST(Monolithic, TurekHronFsi1QuadraticAndAtThePartitionedState) {
-  const Outcome mono = run("turek-hron-fsi1.yaml", "fsi1", "--set coupling.algorithm=monolithic");
+  const SceneRun mono =
+      run_scene("turek-hron-fsi1.yaml", "monolithic_fsi1", "--set coupling.algorithm=monolithic");
   ASSERT_EQ(mono.exit_code, 0) << mono.err;
-  const Outcome dn = run("turek-hron-fsi1.yaml", "fsi1_dn", "--set coupling.acceleration=iqn-ils");
+  const SceneRun dn = run_scene("turek-hron-fsi1.yaml", "monolithic_fsi1_dn",
+                                "--set coupling.acceleration=iqn-ils");
   ASSERT_EQ(dn.exit_code, 0) << dn.err;
   const double ux = last(mono.monitor, "ux_A"), uy = last(mono.monitor, "uy_A");
   const double drag = last(mono.monitor, "drag"), lift = last(mono.monitor, "lift");
@@ -85,11 +55,11 @@ TEST(Monolithic, TurekHronFsi1QuadraticAndAtThePartitionedState) {
 
 TEST(Monolithic, AddedMassLightWall) {
   const std::string common = "--steps 3 --set fields.structure.bodies[0].material.density=1 ";
-  const Outcome mono =
-      run("added-mass.yaml", "added_mass", common + "--set coupling.algorithm=monolithic");
+  const SceneRun mono = run_scene("added-mass.yaml", "monolithic_added_mass",
+                                  common + "--set coupling.algorithm=monolithic");
   ASSERT_EQ(mono.exit_code, 0) << mono.err;
-  const Outcome dn =
-      run("added-mass.yaml", "added_mass_dn", common + "--set coupling.acceleration=iqn-ils");
+  const SceneRun dn = run_scene("added-mass.yaml", "monolithic_added_mass_dn",
+                                common + "--set coupling.acceleration=iqn-ils");
   ASSERT_EQ(dn.exit_code, 0) << dn.err;
   for (double it : mono.monitor.values("coupling_iterations")) EXPECT_LE(it, 5);
   const double u = last(mono.monitor, "uy_mid");
@@ -108,15 +78,18 @@ TEST(Monolithic, BlockGmresGivesTheDirectSolution) {
   const std::string common =
       "--steps 3 --set fields.structure.bodies[0].material.density=1 "
       "--set coupling.algorithm=monolithic --set coupling.monolithic.linear_solver=";
-  const Outcome direct = run("added-mass.yaml", "block_direct", common + "direct");
+  const SceneRun direct =
+      run_scene("added-mass.yaml", "monolithic_block_direct", common + "direct");
   ASSERT_EQ(direct.exit_code, 0) << direct.err;
-  const Outcome gs = run("added-mass.yaml", "block_gs", common + "block-gauss-seidel");
+  const SceneRun gs =
+      run_scene("added-mass.yaml", "monolithic_block_gs", common + "block-gauss-seidel");
   ASSERT_EQ(gs.exit_code, 0) << gs.err;
-  const Outcome jac = run("added-mass.yaml", "block_jacobi", common + "block-jacobi");
+  const SceneRun jac =
+      run_scene("added-mass.yaml", "monolithic_block_jacobi", common + "block-jacobi");
   ASSERT_EQ(jac.exit_code, 0) << jac.err;
   const auto& t = direct.monitor;
   ASSERT_EQ(t.rows.size(), 3u);
-  for (const Outcome* o : {&gs, &jac}) {
+  for (const SceneRun* o : {&gs, &jac}) {
     ASSERT_EQ(o->monitor.rows.size(), 3u);
     for (size_t k = 0; k < 3; ++k) {
       const auto& a = t.rows[k];
