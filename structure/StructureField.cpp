@@ -388,6 +388,7 @@ bool StructureField::tangent_predictor() {
   if (solved) {
     try {
       newton_->linear_solver().factorize(K_);
+      newton_->adopt_factorization(K_);
       d_factored_ = dn_;
       newton_->linear_solver().solve(b, x);
     } catch (const core::LinearSolverError& e) {
@@ -455,12 +456,13 @@ core::SolveReport StructureField::solve() {
     begin_contributions_step();
     newton_result_ = newton_->solve(*adapter_, K_);
   }
-  // The linear solver now holds the factorization of the tangent at the last iteration's
-  // start (or only the first one's, for modified Newton); a Newton that converged at once
-  // factorized nothing.
+  // The linear solver now holds the factorization of the tangent the Newton factorized last
+  // (for full Newton at the last iteration's start); a Newton that factorized nothing (it
+  // converged at once, or modified Newton kept an earlier factorization) leaves it as it was.
   const auto& js = adapter_->tangent_states();
-  if (newton_result_.converged && newton_result_.iterations > 0 && !js.empty())
-    d_factored_ = js[std::min<size_t>(newton_result_.iterations - 1, js.size() - 1)];
+  const int ft = newton_result_.factorized_tangent;
+  if (newton_result_.converged && ft >= 0 && ft < static_cast<int>(js.size()))
+    d_factored_ = js[static_cast<size_t>(ft)];
   factor_current_ = newton_result_.converged;
   core::SolveReport rep;
   rep.converged = newton_result_.converged;

@@ -188,6 +188,7 @@ void StructureField::restore_factorization(const Eigen::VectorXd& d_factored) {
   evaluate(r, &K_);
   try {
     newton_->linear_solver().factorize(K_);
+    newton_->adopt_factorization(K_);
     d_factored_ = d_factored;
     factor_current_ = inverted_message_.empty();
   } catch (const core::LinearSolverError&) {

@@ -34,6 +34,9 @@ std::vector<ConfigNode> sources(const FieldContext& ctx, const std::string& fiel
 
 const std::vector<std::string> kConvergenceWords = {"residual", "residual-and-increment",
                                                     "residual-or-increment"};
+// In the order of the enums LineSearch and NewtonMethod.
+const std::vector<std::string> kLineSearchWords = {"none", "backtracking", "armijo", "energy"};
+const std::vector<std::string> kMethodWords = {"full", "modified", "inexact"};
 const std::vector<std::string> kAllBlocks = {"displacement", "velocity", "pressure", "multipliers"};
 
 const std::vector<std::string> kLinearWords = {"umfpack",  "cholmod", "klu", "sparse-lu",
@@ -93,10 +96,19 @@ NewtonParams parse_newton(const FieldContext& ctx, const std::string& field,
         std::find(kConvergenceWords.begin(), kConvergenceWords.end(), test) -
         kConvergenceWords.begin());
     p.damping = n.get_number("damping", p.damping, Range::open_closed(0.0, 1.0));
-    const std::string ls = n.get_word("line_search", {"none", "backtracking"},
-                                      p.line_search == LineSearch::none ? "none" : "backtracking");
-    p.line_search = ls == "none" ? LineSearch::none : LineSearch::backtracking;
+    const std::string ls = n.get_word("line_search", kLineSearchWords,
+                                      kLineSearchWords[static_cast<size_t>(p.line_search)]);
+    p.line_search = static_cast<LineSearch>(
+        std::find(kLineSearchWords.begin(), kLineSearchWords.end(), ls) - kLineSearchWords.begin());
     p.reuse_jacobian = n.get_bool("reuse_jacobian", p.reuse_jacobian);
+    const std::string method =
+        n.get_word("method", kMethodWords, kMethodWords[static_cast<size_t>(p.method)]);
+    p.method = static_cast<NewtonMethod>(
+        std::find(kMethodWords.begin(), kMethodWords.end(), method) - kMethodWords.begin());
+    p.refactor_rate = n.get_number("refactor_rate", p.refactor_rate, Range::open_closed(0.0, 1.0));
+    p.forcing_max = n.get_number("forcing_max", p.forcing_max, Range::open_closed(0.0, 0.9));
+    p.max_krylov_iterations =
+        n.get_int("max_krylov_iterations", p.max_krylov_iterations, Range::closed(1, 10000));
   }
   // Per-block tolerances start from the general ones; the field's own section wins.
   const auto tagged = tagged_sources(ctx, field, "newton");

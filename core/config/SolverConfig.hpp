@@ -12,6 +12,8 @@
 //       increment_tolerance: 0               # ... or |dx_b| <= this floor
 //       blocks: {pressure: {residual_tolerance: 1.0e-9}}  # per block b, over the above
 //       line_search: none, damping: 1.0, reuse_jacobian: false
+//       method: full        # | modified (refactor_rate: 0.5) | inexact (forcing_max: 0.1,
+//                           #   max_krylov_iterations: 20); line_search: | backtracking | armijo
 //     structure: {linear: {type: cholmod}}   # per-field overrides (same keys)
 //     fluid: {newton: {max_iterations: 15}}
 //

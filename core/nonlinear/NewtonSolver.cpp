@@ -1,5 +1,6 @@
 #include "core/nonlinear/NewtonSolver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -44,6 +45,29 @@ std::string g(double v) {
 
 }  // namespace
 
+void NewtonSolver::evaluate(NewtonSystem& system, Eigen::VectorXd& r, SparseMatrix& J, bool tangent,
+                            NewtonResult& res) {
+  system.evaluate(r, tangent ? &J : nullptr);
+  ++res.evaluations;
+  if (tangent) ++res.tangents;
+}
+
+void NewtonSolver::factorize(const SparseMatrix& J, NewtonResult& res) {
+  factor_valid_ = false;
+  linear_->factorize(J);
+  ++res.factorizations;
+  res.factorized_tangent = res.tangents - 1;  // J holds the latest tangent evaluation
+  factor_valid_ = true;
+  factor_pattern_ = J.pattern_id();
+  factor_rows_ = J.rows();
+}
+
+void NewtonSolver::adopt_factorization(const SparseMatrix& J) {
+  factor_valid_ = true;
+  factor_pattern_ = J.pattern_id();
+  factor_rows_ = J.rows();
+}
+
 NewtonResult NewtonSolver::solve(NewtonSystem& system, SparseMatrix& J) {
   auto log = logger(log_name_);
   NewtonResult res;
@@ -59,14 +83,59 @@ NewtonResult NewtonSolver::solve(NewtonSystem& system, SparseMatrix& J) {
   }
   const size_t nb = blocks.size();
   std::vector<double> rb(nb), r0b(nb), db(nb), rb_prev(nb);
-  double r0 = 0;
+  double r0 = 0, r_prev = 0, eta = p.forcing_max;
+  // modified: whether the last increment came from a factorization older than its start
+  // iterate, and the step length it was applied with (line searches change it).
+  bool stale_step = false;
+  double last_step = 1.0;
+  const bool modified = p.method == NewtonMethod::modified && !p.reuse_jacobian;
+  const bool inexact = p.method == NewtonMethod::inexact && !p.reuse_jacobian;
+  // The kept factorization must be of this pattern (modified, inexact).
+  const bool kept = factor_valid_ && J.pattern_id() != 0 && J.pattern_id() == factor_pattern_ &&
+                    J.rows() == factor_rows_;
+  if (!kept) factor_valid_ = false;
+  // Whether the tangent is needed at an iterate, before its residual is known.
+  auto tangent_wanted = [&](int k) {
+    if (p.reuse_jacobian) return k == 0;
+    if (modified) return !factor_valid_;
+    return true;  // full; inexact multiplies with it
+  };
+  // A line search's accepted full step leaves the next iteration's evaluation in r_.
+  bool evaluated = false, evaluated_tangent = false;
   for (int k = 0;; ++k) {
-    system.begin_iteration(k);
-    const bool need_J = !p.reuse_jacobian || k == 0;
-    system.evaluate(r_, need_J ? &J : nullptr);
+    if (!evaluated) {
+      system.begin_iteration(k);
+      evaluated_tangent = tangent_wanted(k);
+      evaluate(system, r_, J, evaluated_tangent, res);
+    }
+    evaluated = false;
+    double rn = r_.norm();
+    bool refactor = false;
+    // modified: a step made with a factorization older than its start that did not reduce |r|
+    // (or left it not finite: an inverted element) is undone, and the start iterate's own
+    // tangent is factorized. Full Newton's first step of a large-rotation load step may raise
+    // |r| a hundredfold and still converge; a stale step that does so may invert elements.
+    if (modified && k > 0 && stale_step && !(rn < r_prev)) {
+      system.apply_increment(dx_, -last_step);
+      system.begin_iteration(k);
+      evaluate(system, r_, J, true, res);
+      evaluated_tangent = true;
+      refactor = true;
+      rn = r_.norm();
+      log->debug("  modified Newton: the stale step raised |r| to {}; undone, refactorizing",
+                 g(rn));
+    }
+    // modified: a slow (or growing) iteration makes this iterate's tangent the new matrix.
+    if (modified && k > 0 && !refactor && !evaluated_tangent && factor_valid_ &&
+        !(rn <= p.refactor_rate * r_prev)) {
+      refactor = true;
+      system.begin_iteration(k);
+      evaluate(system, r_, J, true, res);
+      evaluated_tangent = true;
+      rn = r_.norm();
+    }
     const bool changed = system.discrete_state_changed();
     res.state_changed.push_back(changed ? 1 : 0);
-    const double rn = r_.norm();
     res.residual_norms.push_back(rn);
     for (size_t b = 0; b < nb; ++b)
       rb[b] = blocks[b].condensed ? 0.0 : (single_default ? rn : block_norm(r_, blocks[b]));
@@ -156,31 +225,113 @@ NewtonResult NewtonSolver::solve(NewtonSystem& system, SparseMatrix& J) {
       log->warn("{}", res.failure);
       return res;
     }
+    // The increment: J dx = -r, directly or (inexact) by preconditioned GMRES.
+    std::string how;
     try {
-      if (need_J) linear_->factorize(J);
       dx_.resize(r_.size());
-      linear_->solve(r_, dx_);
+      if (inexact && factor_valid_) {
+        if (k > 0) {  // Eisenstat-Walker choice 2, safeguarded
+          const double previous = eta;
+          eta = 0.9 * (rn / r_prev) * (rn / r_prev);
+          if (0.9 * previous * previous > 0.1) eta = std::max(eta, 0.9 * previous * previous);
+        }
+        // No more accuracy than the residual test asks for (a single general bound).
+        const double target = std::max(p.rel_residual * r0, p.abs_residual);
+        if (target > 0 && rn > 0) eta = std::max(eta, 0.5 * target / rn);
+        eta = std::min(eta, p.forcing_max);
+        const GmresResult gr =
+            gmres_.solve(J, *linear_, r_, dx_, eta, std::max(1, p.max_krylov_iterations));
+        res.krylov_iterations += gr.iterations;
+        stale_step = false;  // an (inexact) step with this iterate's tangent
+        how = fmt::format("  gmres {} its to {:.2e} (eta {:.2e})", gr.iterations,
+                          gr.relative_residual, eta);
+        if (!gr.converged) {
+          factorize(J, res);
+          linear_->solve(r_, dx_);
+          how += ", refactorized";
+        }
+      } else {
+        const bool fresh =
+            !(modified || inexact) ? (!p.reuse_jacobian || k == 0) : (refactor || !factor_valid_);
+        if (fresh) {
+          factorize(J, res);
+          if (modified || inexact) how = "  factorized";
+        }
+        stale_step = !fresh;
+        try {
+          linear_->solve(r_, dx_);
+        } catch (const LinearSolverError&) {
+          // A kept factorization that another caller replaced or failed: this iterate's own.
+          if (fresh) throw;
+          if (!evaluated_tangent) {
+            evaluate(system, r_, J, true, res);
+            evaluated_tangent = true;
+          }
+          factorize(J, res);
+          linear_->solve(r_, dx_);
+          how = "  factorized (the kept factorization was gone)";
+        }
+      }
     } catch (const LinearSolverError& e) {
+      factor_valid_ = false;
       res.iterations = k;
       res.failure = std::string("linear solver failed: ") + e.what();
       log->warn("{}", res.failure);
       return res;
     }
+    if (logging && !how.empty()) log->debug("  linear:{}", how);
+    r_prev = rn;
     dx_ = -dx_;
     res.increment_norms.push_back(dx_.norm());
     double step = p.damping;
     system.apply_increment(dx_, step);
-    if (p.line_search == LineSearch::backtracking) {
-      // Halve the step while the residual norm does not decrease.
-      for (int ls = 0; ls < p.max_line_search_steps; ++ls) {
-        system.evaluate(r_trial_, nullptr);
-        const double rt = r_trial_.norm();
-        if (std::isfinite(rt) && rt < rn) break;
-        system.apply_increment(dx_, -0.5 * step);
-        step *= 0.5;
-        log->debug("  line search: step {:.4f} (|r| = {:.3e})", step, rt);
+    last_step = step;
+    if (p.line_search != LineSearch::none) {
+      // The full step's evaluation is the next iteration's when the step is kept.
+      system.begin_iteration(k + 1);
+      const bool trial_tangent = tangent_wanted(k + 1);
+      evaluate(system, r_trial_, J, trial_tangent, res);
+      double rt = r_trial_.norm();
+      const bool armijo = p.line_search == LineSearch::armijo;
+      const bool energy = p.line_search == LineSearch::energy;
+      // energy: the slope of the potential along dx, s(a) = dx . r(x + a dx); s(0) < 0 for a
+      // descent direction (an SPD tangent). Without descent the test says nothing: full step.
+      const double s0 = energy ? dx_.dot(r_) : 0.0;
+      double st = energy ? dx_.dot(r_trial_) : 0.0;
+      auto good = [&](double r, double alpha, double s) {
+        if (!std::isfinite(r)) return false;
+        if (energy) return !(s0 < 0) || s <= 0.8 * std::abs(s0);
+        return armijo ? r <= (1.0 - 1e-4 * alpha) * rn : r < rn;
+      };
+      if (good(rt, step, st)) {
+        std::swap(r_, r_trial_);
+        evaluated = true;
+        evaluated_tangent = trial_tangent;
+      } else {
+        for (int ls = 0; ls < p.max_line_search_steps && !good(rt, step, st); ++ls) {
+          double next = 0.5 * step;
+          if (energy && std::isfinite(rt) && st > s0) {
+            // The root of s interpolated linearly between 0 and the step (regula falsi).
+            next = std::clamp(step * s0 / (s0 - st), 0.1 * step, 0.9 * step);
+          } else if (armijo && std::isfinite(rt)) {
+            // Minimizer of the quadratic through phi(0) = |r|^2 / 2 (slope -|r|^2 along the
+            // Newton direction) and phi(step) = |rt|^2 / 2, within [0.1, 0.5] step.
+            const double phi0 = 0.5 * rn * rn, dphi0 = -rn * rn, phi1 = 0.5 * rt * rt;
+            const double denom = 2.0 * (phi1 - phi0 - dphi0 * step);
+            const double a = denom > 0 ? -dphi0 * step * step / denom : 0.5 * step;
+            next = std::clamp(a, 0.1 * step, 0.5 * step);
+          }
+          system.apply_increment(dx_, next - step);
+          step = next;
+          evaluate(system, r_trial_, J, false, res);
+          rt = r_trial_.norm();
+          if (energy) st = dx_.dot(r_trial_);
+          log->debug("  line search: step {:.4f} (|r| = {:.3e})", step, rt);
+        }
+        // The next iteration evaluates again (with its tangent) at the accepted point.
       }
     }
+    last_step = step;
     // Block increments of the Newton direction (condensed blocks: as recovered).
     for (size_t b = 0; b < nb; ++b)
       db[b] = blocks[b].condensed
