@@ -4,7 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "core/fem/Assembler.hpp"
+#include "core/fem/CellDispatch.hpp"
+#include "core/fem/CellLoop.hpp"
 #include "core/fem/Geometry.hpp"
 #include "core/fem/Quadrature.hpp"
 #include "core/fem/ShapeFunctions.hpp"
@@ -41,6 +42,56 @@ double mean_jacobian(const core::Mesh& mesh) {
   return count ? sum / count : 1.0;
 }
 
+// The pseudo-elastic stiffness of one cell (row-major ND x ND into Ke), scaled per quadrature
+// point by the Jacobian stiffening (J_ref / |J|)^chi and the distance stiffening
+// (h / d_interface)^beta.
+template <core::CellType T, int D>
+struct PseudoElasticKernel {
+  static constexpr int NN = core::cell_num_nodes(T), ND = NN * D;
+  const core::Mesh& mesh;
+  const MeshMotionParams& p;
+  const std::vector<int>& iface_nodes;
+  double Jref, lambda0, mu0;
+
+  void operator()(const core::Cell<NN, D, ND>& cell, const core::Tabulation& tab, double*,
+                  double* Ke) const {
+    double dN[NN * D];
+    for (int q = 0; q < tab.num_points; ++q) {
+      core::PointGeometry<D> g;
+      core::compute_jacobian<D>(NN, cell.X, tab.gradients(q), g);
+      core::physical_gradients<D>(NN, tab.gradients(q), g, dN);
+      double s = std::pow(Jref / std::abs(g.detJ), p.jacobian_stiffening);
+      if (p.distance_stiffening > 0 && !iface_nodes.empty()) {
+        double xq[3] = {0, 0, 0};
+        const double* Nq = tab.values(q);
+        for (int a = 0; a < NN; ++a)
+          for (int i = 0; i < D; ++i) xq[i] += Nq[a] * cell.X[a * D + i];
+        double dmin = 1e300;
+        for (int n : iface_nodes) {
+          double d2 = 0;
+          for (int i = 0; i < D; ++i) d2 += (mesh.node(n)[i] - xq[i]) * (mesh.node(n)[i] - xq[i]);
+          dmin = std::min(dmin, d2);
+        }
+        const double h = std::pow(Jref, 1.0 / D);
+        s *= std::pow(h / std::max(std::sqrt(dmin), 1e-3 * h), p.distance_stiffening);
+      }
+      const double w = tab.weights[q] * std::abs(g.detJ), lam = s * lambda0, mu = s * mu0;
+      for (int a = 0; a < NN; ++a)
+        for (int bb = 0; bb < NN; ++bb) {
+          double dd = 0;
+          for (int k = 0; k < D; ++k) dd += dN[a * D + k] * dN[bb * D + k];
+          for (int i = 0; i < D; ++i)
+            for (int j = 0; j < D; ++j)
+              Ke[(a * D + i) * ND + bb * D + j] +=
+                  w * (lam * dN[a * D + i] * dN[bb * D + j] + mu * dN[a * D + j] * dN[bb * D + i] +
+                       (i == j ? mu * dd : 0.0));
+        }
+    }
+  }
+};
+
+// K over the interior equations (core's cell loop scatters it) and, as triplets, the interior
+// rows' coupling to the prescribed interface displacements (columns: interface_column).
 template <int D>
 void assemble(const core::Mesh& mesh, const core::DofMap& dofs, const MeshMotionParams& p,
               core::SparseMatrix& K, std::vector<Eigen::Triplet<double>>& coupling,
@@ -48,58 +99,37 @@ void assemble(const core::Mesh& mesh, const core::DofMap& dofs, const MeshMotion
   const double nu = p.poisson;
   const double lambda0 = nu / ((1 + nu) * (1 - 2 * nu)), mu0 = 1.0 / (2 * (1 + nu));
   const double Jref = mean_jacobian<D>(mesh);
-  std::vector<double> X, dN;
+  const core::CellTarget target(core::MatrixBlock(K), core::ScatterBy::equation);
   for (const auto& b : mesh.blocks) {
-    const int nn = b.nodes_per_cell(), n = nn * D;
-    const auto& rule = core::quadrature(b.type, 2 * core::cell_order(b.type));
-    const core::Tabulation tab = core::tabulate(b.type, rule);
-    core::ElementSystem::RowMatrix Ke(n, n);
-    std::vector<int> gd(n), eq(n);
-    dN.resize(static_cast<size_t>(nn) * D);
-    for (int c = 0; c < b.num_cells(); ++c) {
-      gather<D>(mesh, b.cell(c), X);
-      Ke.setZero();
-      for (int q = 0; q < tab.num_points; ++q) {
-        core::PointGeometry<D> g;
-        core::compute_jacobian<D>(nn, X.data(), tab.gradients(q), g);
-        core::physical_gradients<D>(nn, tab.gradients(q), g, dN.data());
-        double s = std::pow(Jref / std::abs(g.detJ), p.jacobian_stiffening);
-        if (p.distance_stiffening > 0 && !iface_nodes.empty()) {
-          double xq[3] = {0, 0, 0};
-          const double* Nq = tab.values(q);
-          for (int a = 0; a < nn; ++a)
-            for (int i = 0; i < D; ++i) xq[i] += Nq[a] * X[a * D + i];
-          double dmin = 1e300;
-          for (int n : iface_nodes) {
-            double d2 = 0;
-            for (int i = 0; i < D; ++i) d2 += (mesh.node(n)[i] - xq[i]) * (mesh.node(n)[i] - xq[i]);
-            dmin = std::min(dmin, d2);
+    core::dispatch_cell(
+        core::volume_cell_types, b.type,
+        [&]<core::CellType T>() {
+          if constexpr (core::cell_dim(T) != D) {
+            throw std::invalid_argument("mesh motion: a " + std::string(core::cell_name(T)) +
+                                        " cell in a " + std::to_string(D) + "D mesh");
+          } else {
+            using Kernel = PseudoElasticKernel<T, D>;
+            constexpr int ND = Kernel::ND;
+            const Kernel k{mesh, p, iface_nodes, Jref, lambda0, mu0};
+            const core::Tabulation tab =
+                core::tabulate(T, core::quadrature(T, 2 * core::cell_order(T)));
+            // The kernel, then the couplings of the cell's free rows to interface columns.
+            auto with_coupling = [&](const core::Cell<Kernel::NN, D, ND>& cell,
+                                     const core::Tabulation& rule, double* Re, double* Ke) {
+              k(cell, rule, Re, Ke);
+              for (int r = 0; r < ND; ++r) {
+                if (cell.eqs[r] < 0) continue;
+                for (int c = 0; c < ND; ++c)
+                  if (interface_column[cell.dofs[c]] >= 0)
+                    coupling.emplace_back(cell.eqs[r], interface_column[cell.dofs[c]],
+                                          Ke[r * ND + c]);
+              }
+            };
+            core::CellSource src(b, dofs, mesh.coords.data());
+            core::cell_loop<T, D, ND>(src, core::uniform_rule(tab), with_coupling, target);
           }
-          const double h = std::pow(Jref, 1.0 / D);
-          s *= std::pow(h / std::max(std::sqrt(dmin), 1e-3 * h), p.distance_stiffening);
-        }
-        const double w = tab.weights[q] * std::abs(g.detJ), lam = s * lambda0, mu = s * mu0;
-        for (int a = 0; a < nn; ++a)
-          for (int bb = 0; bb < nn; ++bb) {
-            double dd = 0;
-            for (int k = 0; k < D; ++k) dd += dN[a * D + k] * dN[bb * D + k];
-            for (int i = 0; i < D; ++i)
-              for (int j = 0; j < D; ++j)
-                Ke(a * D + i, bb * D + j) +=
-                    w * (lam * dN[a * D + i] * dN[bb * D + j] +
-                         mu * dN[a * D + j] * dN[bb * D + i] + (i == j ? mu * dd : 0.0));
-          }
-      }
-      dofs.cell_dofs(b.cell(c), b.type, gd.data());
-      for (int k = 0; k < n; ++k) eq[k] = dofs.equation(gd[k]);
-      K.add(eq, Ke.data());
-      for (int r = 0; r < n; ++r) {
-        if (eq[r] < 0) continue;
-        for (int k = 0; k < n; ++k)
-          if (interface_column[gd[k]] >= 0)
-            coupling.emplace_back(eq[r], interface_column[gd[k]], Ke(r, k));
-      }
-    }
+        },
+        "mesh motion");
   }
 }
 
