@@ -16,9 +16,10 @@
 namespace fsci::coupling {
 namespace {
 
-// The fluid section is one of two field codes: with an `embedded` key the XFEM fluid on a fixed
-// background mesh cut by the embedded bodies (docs/config/fluid-xfem.md), else the body-fitted
-// fluid (docs/config/fluid.md).
+// The fluid section is one of two field codes, chosen by `discretization` (fluid::xfem::is_xfem):
+// the XFEM fluid on a fixed background mesh cut by the embedded bodies and, when coupled, by the
+// structure's interface (docs/config/fluid-xfem.md), or the body-fitted fluid, ALE when coupled
+// (docs/config/fluid.md).
 struct FluidChoice {
   std::optional<fluid::FluidConfig> body_fitted;
   std::optional<fluid::xfem::XfemConfig> xfem;
@@ -111,11 +112,12 @@ const std::vector<FieldKind>& field_kinds() {
          [](const std::shared_ptr<void>&) { return std::string(); },
          [](const std::shared_ptr<void>& p, const core::TimeLoopParams&) {
            return structure::time_scale(*std::static_pointer_cast<structure::StructureConfig>(p));
-         }});
+         },
+         nullptr});
     k.push_back({"fluid",
                  [](const core::ConfigNode& n, const core::FieldContext& ctx) {
                    auto c = std::make_shared<FluidChoice>();
-                   if (fluid::xfem::has_embedded(n))
+                   if (fluid::xfem::is_xfem(n))
                      c->xfem.emplace(fluid::xfem::parse_xfem_config(n, ctx));
                    else
                      c->body_fitted.emplace(fluid::parse_fluid_config(n, ctx));
@@ -136,9 +138,10 @@ const std::vector<FieldKind>& field_kinds() {
                    return field_memory(core::mesh_size(f.mesh), f.dim + 1, f.linear, true);
                  },
                  [](const std::shared_ptr<void>& p) -> std::optional<core::InterfaceSurface> {
-                   // The XFEM fluid's interface is the embedded body's, not a face set.
+                   // The XFEM fluid's interface is the structure's, once embedded.
                    const auto& c = *std::static_pointer_cast<FluidChoice>(p);
-                   if (!c.body_fitted || c.body_fitted->interface.empty()) return std::nullopt;
+                   if (c.xfem) return c.xfem->coupled_surface;
+                   if (c.body_fitted->interface.empty()) return std::nullopt;
                    return core::make_interface_surface(
                        c.body_fitted->mesh, c.body_fitted->interface, c.body_fitted->interface);
                  },
@@ -165,6 +168,13 @@ const std::vector<FieldKind>& field_kinds() {
                    const auto& c = *std::static_pointer_cast<FluidChoice>(p);
                    if (!c.body_fitted) return std::nullopt;  // XFEM fluid: not yet
                    return fluid::time_scale(*c.body_fitted, t.end);
+                 },
+                 [](const std::shared_ptr<void>& p, const core::InterfaceSurface& s) {
+                   // The XFEM fluid embeds the structure's surface in its fixed mesh.
+                   auto& c = *std::static_pointer_cast<FluidChoice>(p);
+                   if (!c.xfem) return false;
+                   c.xfem->coupled_surface = s;
+                   return true;
                  }});
     return k;
   }();

@@ -100,6 +100,7 @@ Scene build_scene(const core::Config& config, bool build_fields) {
   ctx.t_start = scene.time.start;
   ctx.t_end = scene.time.end;
   ctx.dt = scene.time.dt;
+  ctx.coupled = root.has("coupling");
 
   const core::ConfigNode fields = root.child("fields");
   const auto names = fields.keys();
@@ -142,6 +143,12 @@ Scene build_scene(const core::Config& config, bool build_fields) {
                                          "fields.fluid, but the scene has no ") +
                                  (!s ? "structure" : "fluid") + " field");
     const auto ss = s->first->surface(s->second);
+    // A fluid that embeds the structure's surface (XFEM) has it as its own: matching nodes.
+    const bool embedded = ss && f->first->embed_surface && f->first->embed_surface(f->second, *ss);
+    if (embedded && scene.coupling_params->mapping.kind != MappingKind::matching)
+      c.error("mapping",
+              "the XFEM fluid embeds the structure's own interface surface, so both sides have "
+              "the same nodes: use mapping: matching (the default)");
     const auto fs = f->first->surface(f->second);
     if (!ss || !fs)
       root.error("coupling", std::string("the coupling needs the interface on both sides, but ") +

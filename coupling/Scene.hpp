@@ -45,7 +45,8 @@ struct Scene {
 };
 
 // Parses and validates everything (throws core::InputError), including the coupling: both
-// fields name an interface and the mapping finds a partner for every node; estimates the memory
+// fields name an interface (or the fluid embeds the structure's: FieldKind::embed_surface) and
+// the mapping finds a partner for every node; estimates the memory
 // the fields will need and rejects a scene that does not fit in the available memory (an
 // InputError at `fields` with the estimate and a remedy); then, if `build_fields`, builds the
 // fields and the coupling algorithm (`fsci check` stops after validation).
@@ -77,6 +78,11 @@ struct FieldKind {
   std::function<std::optional<core::TimeScale>(const std::shared_ptr<void>&,
                                                const core::TimeLoopParams&)>
       time_scale;
+  // A field that embeds its coupling partner's surface (the XFEM fluid: the structure's interface
+  // cuts its fixed mesh) takes the partner's surface here, before it is built, and returns true;
+  // its surface() is then that same surface (same nodes: the mapping is the identity). Empty or
+  // false: the field has its own interface.
+  std::function<bool(const std::shared_ptr<void>&, const core::InterfaceSurface&)> embed_surface;
 };
 const std::vector<FieldKind>& field_kinds();
 

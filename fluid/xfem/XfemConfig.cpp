@@ -1,5 +1,5 @@
-// Parsing of `fields.fluid.embedded` (docs/config/fluid-xfem.md); every input error is raised
-// here, before anything is built.
+// Parsing of an XFEM fluid section and its `embedded` key (docs/config/fluid-xfem.md); every input
+// error is raised here, before anything is built.
 #include "fluid/xfem/XfemConfig.hpp"
 
 #include <map>
@@ -8,39 +8,20 @@
 
 namespace fsci::fluid::xfem {
 
-bool has_embedded(const core::ConfigNode& fluid_section) {
-  return fluid_section.has("embedded");
+bool is_xfem(const core::ConfigNode& n) {
+  if (!n.has("discretization")) return n.has("embedded");
+  const bool xfem = n.get_word("discretization", {"body-fitted", "xfem"}) == "xfem";
+  if (!xfem && n.has("embedded"))
+    n.error("embedded",
+            "embedded bodies need the XFEM fluid (discretization: xfem); the body-fitted fluid "
+            "meshes around its bodies");
+  return xfem;
 }
 
-XfemConfig parse_xfem_config(const core::ConfigNode& node, const core::FieldContext& ctx) {
-  XfemConfig c;
-  c.fluid = parse_fluid_config(node, ctx);
-  const int dim = c.fluid.dim;
-  if (!c.fluid.forces.empty())
-    node.error("forces",
-               "the XFEM fluid reports forces on its embedded bodies (embedded.bodies[].force), "
-               "not reaction forces on mesh boundaries");
-  if (c.fluid.pressure_fix_position)
-    node.error("pressure_fix", "enclosed flows (pressure_fix) are not supported by the XFEM fluid");
-  if (c.fluid.static_condensation)
-    node.error("element", "static_condensation is not supported by the XFEM fluid");
-  for (const auto& b : c.fluid.mesh.blocks) {
-    const auto t = b.type;
-    const bool ok = t == core::CellType::tri3 || t == core::CellType::quad4 ||
-                    t == core::CellType::tet4 || t == core::CellType::hex8 ||
-                    t == core::CellType::tri6 || t == core::CellType::quad9 ||
-                    t == core::CellType::tet10 || t == core::CellType::hex27;
-    if (!ok)
-      node.error("mesh", "the XFEM fluid cuts tri3/6, quad4/9, tet4/10 and hex8/27 cells, not " +
-                             std::string(core::cell_name(t)));
-  }
-  if (c.fluid.mesh.blocks.size() != 1)
-    node.error("mesh", "the XFEM fluid needs a background mesh of one cell block");
+namespace {
 
-  std::map<std::string, double> consts;
-  if (auto k = node.optional_child("constants"))
-    for (const auto& name : k->keys()) consts[name] = k->get_number(name);
-  const core::ConfigNode e = node.child("embedded");
+void parse_embedded(const core::ConfigNode& e, int dim, bool coupled,
+                    const std::map<std::string, double>& consts, XfemConfig& c) {
   auto& p = c.params;
   const std::string m =
       e.get_word("method", {"lagrange-multiplier", "nitsche"}, "lagrange-multiplier");
@@ -62,7 +43,8 @@ XfemConfig parse_xfem_config(const core::ConfigNode& node, const core::FieldCont
   if (auto o = e.optional_child("output")) c.write_cut_cells = o->get_bool("cut_cells", false);
 
   const auto bodies = e.sequence("bodies");
-  if (bodies.empty()) e.error("bodies", "an XFEM fluid needs at least one embedded body");
+  if (bodies.empty() && !coupled)
+    e.error("bodies", "an XFEM fluid alone (no coupling section) needs at least one embedded body");
   std::set<std::string> names, prefixes;
   for (const auto& b : bodies) {
     EmbeddedBodyConfig bc;
@@ -124,6 +106,84 @@ XfemConfig parse_xfem_config(const core::ConfigNode& node, const core::FieldCont
     }
     c.bodies.push_back(std::move(bc));
   }
+
+  // The coupled interface (the structure's surface, handed over by the coupling).
+  if (auto cp = e.optional_child("coupled")) {
+    if (!coupled)
+      e.error("coupled",
+              "embedded.coupled describes the coupled structure's interface, but the scene has no "
+              "coupling section");
+    if (auto f = cp->optional_child("force")) {
+      auto& m = c.coupled_force;
+      m.enabled = true;
+      m.prefix = f->get_string("prefix", "");
+      m.reference_velocity = f->get_number("reference_velocity", 1.0, core::Range::positive());
+      m.reference_length = f->get_number("reference_length", 1.0, core::Range::positive());
+      m.depth = dim == 3 ? f->get_number("depth", 1.0, core::Range::positive()) : 1.0;
+      if (!prefixes.insert(m.prefix).second)
+        f->error("prefix", "two force monitors with the same prefix '" + m.prefix + "'");
+      const auto names_with =
+          f->has("with_bodies") ? f->get_strings("with_bodies") : std::vector<std::string>{};
+      for (const auto& name : names_with) {
+        int k = -1;
+        for (size_t b = 0; b < c.bodies.size(); ++b)
+          if (c.bodies[b].name == name) k = static_cast<int>(b);
+        if (k < 0) f->error("with_bodies", "no embedded body named '" + name + "'");
+        m.with_bodies.push_back(k);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+XfemConfig parse_xfem_config(const core::ConfigNode& node, const core::FieldContext& ctx) {
+  XfemConfig c;
+  // Keys of the body-fitted fluid that have no meaning on a fixed cut mesh (before the fluid
+  // keys are read, which would check them as for the body-fitted fluid).
+  if (node.has("interface"))
+    node.error("interface",
+               "the XFEM fluid has no coupling face set: its coupling surface is the structure's "
+               "interface (fields.structure.interface), embedded in the fluid mesh; remove "
+               "fields.fluid.interface");
+  if (node.has("mesh_motion") && node.get_word("mesh_motion", {"fixed", "ale"}) == "ale")
+    node.error("mesh_motion",
+               "the XFEM fluid's mesh is fixed (the structure cuts it); mesh_motion: ale is for "
+               "the body-fitted fluid (discretization: body-fitted)");
+  if (node.has("ale"))
+    node.error("ale", "the XFEM fluid's mesh does not move: remove the 'ale' section");
+  c.fluid = parse_fluid_config(node, ctx);
+  const int dim = c.fluid.dim;
+  if (!c.fluid.forces.empty())
+    node.error("forces",
+               "the XFEM fluid reports forces on its embedded bodies (embedded.bodies[].force), "
+               "not reaction forces on mesh boundaries");
+  if (c.fluid.pressure_fix_position)
+    node.error("pressure_fix", "enclosed flows (pressure_fix) are not supported by the XFEM fluid");
+  if (c.fluid.static_condensation)
+    node.error("element", "static_condensation is not supported by the XFEM fluid");
+  for (const auto& b : c.fluid.mesh.blocks) {
+    const auto t = b.type;
+    const bool ok = t == core::CellType::tri3 || t == core::CellType::quad4 ||
+                    t == core::CellType::tet4 || t == core::CellType::hex8 ||
+                    t == core::CellType::tri6 || t == core::CellType::quad9 ||
+                    t == core::CellType::tet10 || t == core::CellType::hex27;
+    if (!ok)
+      node.error("mesh", "the XFEM fluid cuts tri3/6, quad4/9, tet4/10 and hex8/27 cells, not " +
+                             std::string(core::cell_name(t)));
+  }
+  if (c.fluid.mesh.blocks.size() != 1)
+    node.error("mesh", "the XFEM fluid needs a background mesh of one cell block");
+
+  std::map<std::string, double> consts;
+  if (auto k = node.optional_child("constants"))
+    for (const auto& name : k->keys()) consts[name] = k->get_number(name);
+  if (auto e = node.optional_child("embedded"))
+    parse_embedded(*e, dim, ctx.coupled, consts, c);
+  else if (!ctx.coupled)
+    node.error("discretization",
+               "an XFEM fluid alone (no coupling section) needs embedded bodies "
+               "(embedded.bodies)");
   return c;
 }
 

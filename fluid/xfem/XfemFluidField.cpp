@@ -57,6 +57,22 @@ XfemFluidField::XfemFluidField(XfemConfig config) : cfg_(std::move(config)) {
   boundary_ = std::make_unique<FluidAssembler>(mesh, dofs_, fc.technology, fc.quadrature_degree);
   cut_ = std::make_unique<cut::CutMesh>(mesh);
   for (const auto& b : cfg_.bodies) bodies_.push_back(make_body(b, dim));
+  if (cfg_.coupled_surface) {
+    // The coupled structure's surface, embedded after the config's bodies. bodies_ does not
+    // grow after this: the cut keeps pointers to the surfaces.
+    coupled_surface_ = *cfg_.coupled_surface;
+    closure_ = std::make_unique<SurfaceClosure>(coupled_surface_, dim);
+    EmbeddedInterface e;
+    e.name = "coupled";
+    e.surface = closure_->closed();
+    e.velocity = Eigen::Matrix3Xd::Zero(3, e.surface.num_nodes());
+    coupled_ = static_cast<int>(bodies_.size());
+    bodies_.push_back(std::move(e));
+    if (closure_->added())
+      core::logger("fluid")->info(
+          "XFEM fluid: the coupled surface is open; closed by one face between its free ends "
+          "(fluid/xfem/SurfaceClosure.hpp)");
+  }
   newton_ = std::make_unique<core::NewtonSolver>(fc.newton, core::make_linear_solver(fc.linear),
                                                  "fluid.newton");
   system_ = std::make_unique<System>(*this);
@@ -67,6 +83,7 @@ XfemFluidField::XfemFluidField(XfemConfig config) : cfg_(std::move(config)) {
   x_ = Eigen::VectorXd::Zero(dofs_.num_dofs());
   t_n_ = t_new_ = fc.t_start;
   recut(fc.t_start);
+  active_n_ = active_;
   for (int n = 0; n < mesh.num_nodes(); ++n) {
     const double* X = mesh.node(n);
     if (!fc.initial_velocity.empty())
@@ -108,7 +125,8 @@ void XfemFluidField::recut(double t) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<cut::CutInterface> ifs;
   for (size_t b = 0; b < bodies_.size(); ++b) {
-    move_body(cfg_.bodies[b], cfg_.fluid.t_start, t, bodies_[b]);
+    // The config's bodies move as prescribed; the coupled surface is where the coupling put it.
+    if (b < cfg_.bodies.size()) move_body(cfg_.bodies[b], cfg_.fluid.t_start, t, bodies_[b]);
     ifs.push_back({&bodies_[b].surface, bodies_[b].fluid_on_negative_side});
   }
   cut_->cut(ifs);
@@ -149,14 +167,16 @@ void XfemFluidField::recut(double t) {
       if (cut_->has_fluid(cid))
         for (int n : blk.cell(c)) act[n] = 1;
   const bool changed = act != active_;
-  std::vector<char> old = active_;
+  std::vector<char> old = std::move(active_);
   active_ = std::move(act);
-  if (!old.empty() && changed) {
-    if (!history_) history_ = std::make_unique<HistoryTransfer>(mesh);
-    newly_active_ = history_->extend(old, active_, dofs_, {&x_, &x_n_, &x_nm1_, &udot_n_});
-  } else {
-    newly_active_ = 0;
-  }
+  // The iterate is extended from the previous cut; the history vectors always from the cut of
+  // t_n, where they are valid: a coupling iteration that re-cuts never extends values that an
+  // earlier iteration extended (a node active at t_n keeps its own history).
+  if (!history_) history_ = std::make_unique<HistoryTransfer>(mesh);
+  if (!old.empty() && changed) history_->extend(old, active_, dofs_, {&x_});
+  newly_active_ = 0;
+  if (!active_n_.empty() && active_ != active_n_)
+    newly_active_ = history_->extend(active_n_, active_, dofs_, {&x_n_, &x_nm1_, &udot_n_});
   renumber();
   cut_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -192,14 +212,14 @@ void XfemFluidField::prepare_step(double t_new, double dt) {
   kp_ = kernel_params();
   has_hist_ = false;
   x_ = x_n_;
+  solves_in_step_ = 0;
   recut(t_new);  // new DOF set; history of newly physical nodes extended
   const bool first = steps_done_ == 0 && fc.start_with_backward_euler;
   if (fc.scheme == TimeScheme::theta || fc.scheme == TimeScheme::bdf2) {
     has_hist_ = true;
-    const TimeHistory th =
-        time_history(fc.scheme, fc.theta, first || steps_done_ == 0, dt, dt_prev_);
-    kp_.alpha0 = th.alpha0;
-    hist_ = th.history(x_n_, x_nm1_, udot_n_);
+    th_ = time_history(fc.scheme, fc.theta, first || steps_done_ == 0, dt, dt_prev_);
+    kp_.alpha0 = th_.alpha0;
+    hist_ = th_.history(x_n_, x_nm1_, udot_n_);
     kp_.tau_dt = fc.stabilization.include_dt ? dt : 0.0;
   }
   x_ = x_n_;
@@ -229,10 +249,29 @@ const core::SparseMatrix& XfemFluidField::assemble_jacobian() {
   return J_;
 }
 
-core::SolveReport XfemFluidField::solve_step(const core::InterfaceData&,
+void XfemFluidField::set_coupled_interface(const core::InterfaceData& input) {
+  const int n = coupled_surface_.num_nodes();
+  const Eigen::Matrix3Xd v =
+      input.velocities.cols() == n ? input.velocities : Eigen::Matrix3Xd::Zero(3, n);
+  coupled_surface_.current = input.positions;
+  closure_->update(input.positions, v, bodies_[coupled_].velocity);
+  bodies_[coupled_].surface.current = closure_->closed().current;
+}
+
+core::SolveReport XfemFluidField::solve_step(const core::InterfaceData& input,
                                              core::InterfaceData& output) {
   core::SolveReport rep;
-  if (cfg_.fluid.stokes_initial_guess && steps_done_ == 0) {
+  if (coupled_ >= 0 && input.positions.cols() > 0) {
+    // The structure's surface where this coupling iteration puts it: re-cut, new DOF set,
+    // history of the new nodes from t_n, Dirichlet data at the new boundary-cell points.
+    set_coupled_interface(input);
+    recut(t_new_);
+    if (has_hist_) hist_ = th_.history(x_n_, x_nm1_, udot_n_);
+    apply_dirichlet(t_new_);
+  }
+  // The Stokes start only for the first solve of the run: later coupling iterations start from
+  // the previous iterate, which is closer.
+  if (cfg_.fluid.stokes_initial_guess && steps_done_ == 0 && solves_in_step_++ == 0) {
     // One Stokes solve from the Dirichlet data: a divergence-free start for Newton.
     const bool conv = kp_.convection;
     kp_.convection = false;
@@ -253,12 +292,7 @@ core::SolveReport XfemFluidField::solve_step(const core::InterfaceData&,
   rep.iterations = last_newton_.iterations;
   last_iterations_ = last_newton_.iterations;
   if (!rep.converged) rep.failure = "fluid: " + last_newton_.failure;
-  if (!bodies_.empty()) {
-    std::vector<std::array<double, 3>> tot;
-    Eigen::Matrix3Xd nodal;
-    interface_forces(tot, &nodal);
-    output.forces = nodal;
-  }
+  if (coupled_ >= 0) output.forces = coupled_nodal_forces();
   return rep;
 }
 

@@ -22,7 +22,7 @@ void XfemFluidField::interface_forces(std::vector<std::array<double, 3>>& totals
   assembler_->interface_tractions(kp_, s, t);
   totals.assign(bodies_.size(), {0, 0, 0});
   if (nodal)
-    *nodal = Eigen::Matrix3Xd::Zero(3, bodies_.empty() ? 0 : bodies_[0].surface.num_nodes());
+    *nodal = Eigen::Matrix3Xd::Zero(3, coupled_ >= 0 ? bodies_[coupled_].surface.num_nodes() : 0);
   const auto rs = rules_.rules();
   double N[9];
   for (size_t i = 0; i < rs.size(); ++i) {
@@ -30,9 +30,10 @@ void XfemFluidField::interface_forces(std::vector<std::array<double, 3>>& totals
     for (int q = 0; q < br.size(); ++q) {
       const int b = br.surface[q];
       for (int k = 0; k < 3; ++k) totals[b][k] += br.weights[q] * t[i][3 * q + k];
-      if (nodal && b == 0) {
-        // Consistent nodal forces on the structure's surface nodes (eq. 50).
-        const auto& surf = bodies_[0].surface;
+      if (nodal && b == coupled_) {
+        // Consistent nodal forces on the coupled surface's nodes (eq. 50): the traction times
+        // the face's shape function of the node, over the boundary cells.
+        const auto& surf = bodies_[b].surface;
         const int nn = core::cell_num_nodes(surf.face_type);
         core::shape_values(surf.face_type, &br.eta[2 * q], N);
         for (int a = 0; a < nn; ++a) {
@@ -42,6 +43,14 @@ void XfemFluidField::interface_forces(std::vector<std::array<double, 3>>& totals
       }
     }
   }
+}
+
+Eigen::Matrix3Xd XfemFluidField::coupled_nodal_forces() {
+  if (coupled_ < 0) return Eigen::Matrix3Xd(3, 0);
+  std::vector<std::array<double, 3>> tot;
+  Eigen::Matrix3Xd nodal;
+  interface_forces(tot, &nodal);
+  return closure_->fold_forces(nodal);  // the closure's forces go to the free ends
 }
 
 std::vector<std::vector<double>> XfemFluidField::interface_tractions() {
@@ -74,6 +83,7 @@ void XfemFluidField::commit_step() {
   x_n_ = x_;
   dt_prev_ = dt_;
   t_n_ = t_new_;
+  active_n_ = active_;
   ++steps_done_;
   compute_monitors();
   core::logger("fluid")->debug(
@@ -125,6 +135,13 @@ std::vector<std::string> XfemFluidField::monitor_columns() const {
     for (const char* c : {"c_d", "c_l"}) cols.push_back(b.prefix + c);
     if (dim == 3) cols.push_back(b.prefix + "c_s");
   }
+  if (cfg_.coupled_force.enabled) {
+    const std::string& p = cfg_.coupled_force.prefix;
+    for (const char* c : {"drag", "lift"}) cols.push_back(p + c);
+    if (dim == 3) cols.push_back(p + "side");
+    for (const char* c : {"c_d", "c_l"}) cols.push_back(p + c);
+    if (dim == 3) cols.push_back(p + "c_s");
+  }
   for (const auto& p : cfg_.fluid.points) cols.push_back(p.name);
   for (const char* c : {"fluid_volume", "mass_defect", "active_nodes", "fluid_iterations"})
     cols.push_back(c);
@@ -145,6 +162,22 @@ void XfemFluidField::monitor(std::map<std::string, double>& row) const {
     if (cfg_.fluid.dim == 3) {
       row[b.prefix + "side"] = F[2];
       row[b.prefix + "c_s"] = F[2] / q;
+    }
+  }
+  if (const auto& m = cfg_.coupled_force; m.enabled && coupled_ >= 0) {
+    // The coupled surface's force plus the listed bodies' (e.g. flag + cylinder).
+    std::array<double, 3> F = forces_[coupled_];
+    for (int b : m.with_bodies)
+      for (int i = 0; i < 3; ++i) F[i] += forces_[b][i];
+    const double q = 0.5 * cfg_.fluid.density * m.reference_velocity * m.reference_velocity *
+                     m.reference_length * m.depth;
+    row[m.prefix + "drag"] = F[0];
+    row[m.prefix + "lift"] = F[1];
+    row[m.prefix + "c_d"] = F[0] / q;
+    row[m.prefix + "c_l"] = F[1] / q;
+    if (cfg_.fluid.dim == 3) {
+      row[m.prefix + "side"] = F[2];
+      row[m.prefix + "c_s"] = F[2] / q;
     }
   }
   for (size_t k = 0; k < cfg_.fluid.points.size(); ++k)
@@ -203,6 +236,14 @@ void XfemFluidField::save(core::Checkpoint& cp) const {
   cp.scalars["fluid/t_n"] = t_n_;
   cp.scalars["fluid/dt_prev"] = dt_prev_;
   cp.scalars["fluid/steps_done"] = steps_done_;
+  if (coupled_ >= 0) {
+    // Where the coupled surface was at t_n: the DOF set of t_n is re-cut from it on load.
+    const Eigen::Matrix3Xd& x = coupled_surface_.current;
+    const Eigen::Matrix3Xd& v = bodies_[coupled_].velocity;
+    cp.vectors["fluid/interface_positions"] = Eigen::Map<const Eigen::VectorXd>(x.data(), x.size());
+    cp.vectors["fluid/interface_velocities"] =
+        Eigen::Map<const Eigen::VectorXd>(v.data(), 3 * coupled_surface_.num_nodes());
+  }
 }
 
 void XfemFluidField::load(const core::Checkpoint& cp) {
@@ -220,8 +261,23 @@ void XfemFluidField::load(const core::Checkpoint& cp) {
   x_ = x_n_;
   // The DOF set of t_n, from a re-cut there: DOF numbers do not depend on the cut, so the
   // checkpoint holds every node's values and the active set is recomputed, not stored.
+  if (coupled_ >= 0) {
+    const auto& xs = cp.vector("fluid/interface_positions");
+    const auto& vs = cp.vector("fluid/interface_velocities");
+    const Eigen::Index n = coupled_surface_.num_nodes();
+    if (xs.size() != 3 * n || vs.size() != 3 * n)
+      throw std::runtime_error("fluid: checkpoint's coupled interface has " +
+                               std::to_string(xs.size() / 3) + " nodes, the surface has " +
+                               std::to_string(n));
+    core::InterfaceData in;
+    in.positions = Eigen::Map<const Eigen::Matrix3Xd>(xs.data(), 3, n);
+    in.velocities = Eigen::Map<const Eigen::Matrix3Xd>(vs.data(), 3, n);
+    set_coupled_interface(in);
+  }
   active_.clear();
+  active_n_.clear();
   recut(t_n_);
+  active_n_ = active_;
   compute_monitors();
 }
 

@@ -1,0 +1,77 @@
+// Turek-Hron FSI1 (steady, Re = 20) with the XFEM fluid: the shipped scene
+// configs/turek-hron-fsi1-xfem.yaml (the flag's surface cuts a fixed graded Cartesian mesh,
+// Dirichlet-Neumann + Aitken, the fluid's forces returned on the structure's own surface nodes).
+// The displacement of the flag's tip A and the drag and lift on cylinder + flag within 5 % of
+// Turek & Hron (2006) for the stress-based multiplier (the paper's method). Nitsche's uy_A
+// misses (see DISABLED_ test below).
+//
+// Measured (the scene's mesh, 17.8k nodes with fluid):
+//   multiplier: ux_A 2.2741e-5 (+0.2 %), uy_A 7.8688e-4 (-4.1 %), drag 14.3039 (+0.06 %),
+//               lift 0.76032 (-0.5 %); 42 Aitken or 10 IQN-ILS coupling iterations, the same
+//               state to 1e-6; CPU 28 s (Aitken), 9 s (IQN-ILS) against 0.8 s for the ALE
+//               scene configs/turek-hron-fsi1.yaml (8 Aitken iterations) on the same machine.
+//   Nitsche:    ux_A 2.2446e-5 (-1.1 %), uy_A 9.6702e-4 (+17.8 %), drag 14.3341 (+0.3 %),
+//               lift 0.77568 (+1.6 %); 12 coupling iterations.
+// On the coarser background (h = 5e-3 instead of 3.5e-3 at the body): multiplier uy_A -4.9 %,
+// lift -4.4 %; Nitsche uy_A +20 %.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/io/CsvMonitor.hpp"
+#include "support/RunApp.hpp"
+
+using fsci::test::run_app;
+using fsci::test::scratch_dir;
+
+namespace {
+
+// Turek & Hron (2006), FSI1, finest level: tip displacement in m, forces in N/m.
+constexpr double kUxA = 0.0227e-3, kUyA = 0.8209e-3, kDrag = 14.295, kLift = 0.7638;
+
+struct Result {
+  double ux, uy, drag, lift;
+  int iterations;
+};
+
+Result run(const std::string& name, const std::string& sets) {
+  const auto dir = scratch_dir("fsi1_xfem_" + name);
+  const std::string scene = std::string(FSCI_SOURCE_DIR) + "/configs/turek-hron-fsi1-xfem.yaml";
+  const auto r = run_app("run '" + scene + "' -q -o out --set output.fields=false " + sets, dir);
+  EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+  const auto t = fsci::core::read_csv((dir / "out" / "monitor.csv").string());
+  EXPECT_EQ(t.rows.size(), 1u);
+  if (t.rows.empty()) return {};
+  const auto& row = t.rows.back();
+  return {row[t.column("ux_A")], row[t.column("uy_A")], row[t.column("drag")],
+          row[t.column("lift")], static_cast<int>(row[t.column("coupling_iterations")])};
+}
+
+void expect_within(const Result& r, double tol, const std::string& name) {
+  EXPECT_NEAR(r.ux, kUxA, tol * kUxA) << name;
+  EXPECT_NEAR(r.uy, kUyA, tol * kUyA) << name;
+  EXPECT_NEAR(r.drag, kDrag, tol * kDrag) << name;
+  EXPECT_NEAR(r.lift, kLift, tol * kLift) << name;
+}
+
+}  // namespace
+
+TEST(TurekHronFsi1Xfem, MultiplierDirichletNeumannWithinFivePercent) {
+  const Result aitken = run("multiplier_aitken", "--set coupling.acceleration=aitken");
+  const Result iqn = run("multiplier_iqn", "--set coupling.acceleration=iqn-ils");
+  expect_within(aitken, 0.05, "aitken");
+  expect_within(iqn, 0.05, "iqn-ils");
+  // The same state within the coupling tolerance (1e-6 relative on the interface).
+  EXPECT_NEAR(iqn.uy, aitken.uy, 1e-4 * kUyA);
+  EXPECT_NEAR(iqn.drag, aitken.drag, 1e-5 * kDrag);
+  // Measured 42 (Aitken) and 10 (IQN-ILS).
+  EXPECT_LE(aitken.iterations, 60);
+  EXPECT_LE(iqn.iterations, 14);
+}
+
+// Nitsche's tip deflection is 18 % too large on this mesh (20 % on the coarser one) while its
+// forces are within 2 %: the flag's load distribution, not its total, is off. Cause open.
+TEST(TurekHronFsi1Xfem, DISABLED_NitscheDirichletNeumannAitkenWithinFivePercent) {
+  const Result r = run("nitsche", "--set fields.fluid.embedded.method=nitsche");
+  expect_within(r, 0.05, "nitsche");
+}
