@@ -154,9 +154,12 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
       }
     } else if (g == "graded-rectangle" || g == "graded-box") {
       // Cell sizes per axis from (position, size) knots (core/mesh/generators/SizedGrid.hpp).
+      // `refine: F` divides every knot's cell size by F (2 halves them: about 2^dim times the
+      // cells), so one number refines or coarsens the whole grid, e.g. for `fsci bench accuracy`.
       const std::vector<double> dl(dim, 0.0), du(dim, 1.0);
       auto lo = n.get_numbers("lower", dl, dim);
       auto hi = n.get_numbers("upper", du, dim);
+      const double refine = n.get_number("refine", 1.0, Range{0.0, 1000.0, true, false});
       std::array<SizeKnots, 3> knots;
       const char* axes[3] = {"x", "y", "z"};
       for (int i = 0; i < dim; ++i) {
@@ -172,11 +175,24 @@ Mesh mesh_from_config(const ConfigNode& n, int dim, const std::string& config_di
           const double h = k.elements()[1].as_number(Range::positive());
           if (!(x > prev)) k.error("knot positions must increase");
           prev = x;
-          knots[i].push_back({x, h});
+          knots[i].push_back({x, h / refine});
         }
         if (knots[i].empty()) n.error(axes[i], "needs at least one [position, cell size] knot");
       }
       const CellType t = parse_cell_type(n, "element", dim);
+      double cells = 1;
+      for (int i = 0; i < dim; ++i) {
+        const double along = sized_cell_count(lo[i], hi[i], knots[i]);
+        if (!(along < 1e8)) {
+          char count[32];
+          std::snprintf(count, sizeof count, "%.3g", along);
+          n.error(n.has("refine") ? "refine" : axes[i],
+                  std::string("these cell sizes give ") + count + " cells along " + axes[i] +
+                      " (at most 1e8); give larger cell sizes or a smaller refine");
+        }
+        cells *= along;
+      }
+      check_mesh_fits(n, n.has("refine") ? "refine" : "x", cells, dim, t);
       if (dim == 2)
         mesh = make_sized_rectangle({lo[0], lo[1]}, {hi[0], hi[1]}, {knots[0], knots[1]}, t);
       else

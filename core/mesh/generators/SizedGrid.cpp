@@ -29,22 +29,43 @@ double interpolate(const std::vector<double>& b, double u) {
   return b[i] + (s - i) * (b[i + 1] - b[i]);
 }
 
-}  // namespace
-
-std::vector<double> sized_breakpoints(double lo, double hi, const SizeKnots& knots) {
+void check_knots(const SizeKnots& knots) {
   if (knots.empty()) throw std::invalid_argument("sized grid: no size knots");
   for (size_t i = 0; i < knots.size(); ++i) {
     if (!(knots[i][1] > 0)) throw std::invalid_argument("sized grid: cell sizes must be > 0");
     if (i > 0 && !(knots[i][0] > knots[i - 1][0]))
       throw std::invalid_argument("sized grid: knot positions must increase");
   }
-  // Cumulative s(x) on a fine uniform grid (trapezoidal rule).
-  const int m = 4000;
-  std::vector<double> xs(m + 1), s(m + 1, 0.0);
-  for (int j = 0; j <= m; ++j) xs[j] = lo + (hi - lo) * j / m;
-  for (int j = 1; j <= m; ++j)
+}
+
+// Cumulative s(x) = int_lo^x dxi / h(xi) on a fine uniform grid xs (trapezoidal rule).
+constexpr int kSamples = 4000;
+
+void cumulative_count(double lo, double hi, const SizeKnots& knots, std::vector<double>& xs,
+                      std::vector<double>& s) {
+  xs.assign(kSamples + 1, 0.0);
+  s.assign(kSamples + 1, 0.0);
+  for (int j = 0; j <= kSamples; ++j) xs[j] = lo + (hi - lo) * j / kSamples;
+  for (int j = 1; j <= kSamples; ++j)
     s[j] = s[j - 1] +
            0.5 * (xs[j] - xs[j - 1]) * (1 / size_at(knots, xs[j - 1]) + 1 / size_at(knots, xs[j]));
+}
+
+}  // namespace
+
+double sized_cell_count(double lo, double hi, const SizeKnots& knots) {
+  check_knots(knots);
+  std::vector<double> xs, s;
+  cumulative_count(lo, hi, knots, xs, s);
+  return std::max(1.0, std::round(s[kSamples]));
+}
+
+std::vector<double> sized_breakpoints(double lo, double hi, const SizeKnots& knots) {
+  check_knots(knots);
+  std::vector<double> xs, s;
+  cumulative_count(lo, hi, knots, xs, s);
+  const int m = kSamples;
+  if (!(s[m] < 1e8)) throw std::invalid_argument("sized grid: more than 1e8 cells along one axis");
   const int n = std::max(1, static_cast<int>(std::lround(s[m])));
   std::vector<double> b(n + 1);
   b[0] = lo;

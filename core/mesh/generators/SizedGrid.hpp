@@ -17,6 +17,9 @@ namespace fsci::core {
 using SizeKnots = std::vector<std::array<double, 2>>;  // (position, cell size)
 
 std::vector<double> sized_breakpoints(double lo, double hi, const SizeKnots& knots);
+// The number of cells N that sized_breakpoints gives the axis, without building it (for the
+// memory guard before a mesh is allocated).
+double sized_cell_count(double lo, double hi, const SizeKnots& knots);
 
 Mesh make_sized_rectangle(const std::array<double, 2>& lo, const std::array<double, 2>& hi,
                           const std::array<SizeKnots, 2>& sizes, CellType type);
