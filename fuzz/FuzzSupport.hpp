@@ -29,6 +29,10 @@ inline void walk(const core::ConfigNode& n, int dim, const std::string& dir, int
   for (const std::string& key : n.keys()) {
     try {
       const YAML::Node v = n.yaml()[key];
+      // A key that does not look itself up again (a null or non-scalar key, which keys() gives
+      // as text) has no node: the parsers report such keys (check_unknown_keys, "keys must be
+      // plain words"); the walk skips them instead of asking an invalid node its type.
+      if (!v.IsDefined()) continue;
       if (v.IsMap()) {
         const core::ConfigNode c = n.child(key);
         if (key == "mesh") (void)core::mesh_from_config(c, dim, dir);
