@@ -11,6 +11,9 @@
 # every cut cell is integrated (sub-triangles), the nodes inside the cylinder carry no
 # equations, and u = 0 on the cylinder is imposed by the stress-based Lagrange multiplier
 # (eq. 21-25), condensed cell by cell (eq. 83), with a face ghost penalty on the cut cells.
+# (One addition to the paper's form: the continuity equation carries the interface term
+# -(q, (u - g).n), as Nitsche's does; without it the lift depends on how the circle cuts the
+# cells by tens of per cent. fluid/xfem/StressMultiplier.hpp says why.)
 # The drag and lift are the integrals of the multiplier's traction n.sigma over the interface
 # (the force the structure would receive, eq. 50). The mesh is graded towards the cylinder:
 # `graded-rectangle` takes per axis [position, cell size] knots: 5e-3 around the cylinder
@@ -19,13 +22,13 @@
 #
 # Expected (reference, John & Matthies 2001 as used by DuMux and FEATool): c_d = 5.57953523384,
 # c_l = 0.010618948146, Delta p = p_front - p_back = 0.11752016697. This mesh
-# (tests/fluid/xfem/xfem_dfg_test.cpp): multiplier c_d 5.59130 (+2.1e-3), c_l 0.010589
-# (-0.3 %), Delta p 0.117304 (-1.8e-3), 5 Newton iterations, 1.3 s CPU; Nitsche c_d 5.59126
-# (+2.1e-3), c_l 0.010956 (+3.2 %). The drag converges under refinement for both methods
-# (c_d error 9e-3 -> 3e-4 from 8k to 84k DOFs, tests/fluid/xfem/xfem_dfg_long.cpp), and so
-# does Nitsche's lift (+26 % -> +1.7 %). The multiplier's lift does not: on the other meshes of
-# that sequence it is off by 12-45 % (a known, open failure), so its good value on this mesh is
-# luck, not accuracy. The lift is 0.2 % of the drag, a sum of local tractions of both signs.
+# (tests/fluid/xfem/xfem_dfg_test.cpp): multiplier c_d 5.59041 (+1.9e-3), c_l 0.010531
+# (-0.8 %), Delta p 0.116845 (-5.7e-3), 5 Newton iterations; Nitsche c_d 5.59126
+# (+2.1e-3), c_l 0.010956 (+3.2 %). Under refinement (tests/fluid/xfem/xfem_dfg_long.cpp, 8k to
+# 84k DOFs) the drag error falls from 9e-3 to 6e-4 (multiplier), 7e-4 (Nitsche), the lift error to
+# +0.4 % (multiplier) and +1.7 % (Nitsche); in between the lift scatters by a few per cent with
+# the cut position for both methods: it is 0.2 % of the drag, a sum of local tractions of both
+# signs.
 scene: dfg-2d-1-xfem
 dimension: 2
 time: {end: 1.0, steps: 1}          # one stationary solve

@@ -197,6 +197,9 @@ void StressMultiplier::evaluate(const KernelParams& kp, const std::vector<Stress
     Eigen::MatrixXd M = Eigen::MatrixXd::Zero(ns, ns);
     Eigen::MatrixXd C = Eigen::MatrixXd::Zero(ns, nloc), B = Eigen::MatrixXd::Zero(ns, nloc);
     Eigen::VectorXd cvec = Eigen::VectorXd::Zero(ns), xloc(nloc);
+    // The continuity equation's interface term -(q, (u - g).n^f)_G: Q x - qg.
+    Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(nloc, nloc);
+    Eigen::VectorXd qg = Eigen::VectorXd::Zero(nloc);
     for (int i = 0; i < nloc; ++i) xloc[i] = x[all[i]];
     auto row = [&](int k, int c) { return c * nphi + k; };
 
@@ -277,6 +280,16 @@ void StressMultiplier::evaluate(const KernelParams& kp, const std::vector<Stress
         double nf[3];
         for (int i = 0; i < 3; ++i) nf[i] = -br.normal[3 * q + i];
         const double w = br.weights[q];
+        const double* Pq = rule->pb.values(q);
+        double gn = 0;
+        for (int i = 0; i < D; ++i) gn += gq[3 * q + i] * nf[i];
+        for (int l = 0; l < np; ++l) {
+          const int pl = L[nv + l];
+          if (pl < 0) continue;
+          qg[pl] += w * Pq[l] * gn;
+          for (int a = 0; a < nu; ++a)
+            for (int i = 0; i < D; ++i) Q(pl, L[a * D + i]) += w * Pq[l] * Nq[a] * nf[i];
+        }
         for (int k = 0; k < nphi; ++k)
           for (int c = 0; c < nsym; ++c) {
             // (gamma n^f)_i = sum_j T_ij n_j
@@ -299,13 +312,13 @@ void StressMultiplier::evaluate(const KernelParams& kp, const std::vector<Stress
     eqs.resize(nloc);
     for (int i = 0; i < nloc; ++i) eqs[i] = dofs_.equation(all[i]);
     if (r) {
-      const Eigen::VectorXd rl = -B.transpose() * sg.coef;
+      const Eigen::VectorXd rl = -B.transpose() * sg.coef - (Q * xloc - qg);
       for (int i = 0; i < nloc; ++i)
         if (eqs[i] >= 0) (*r)[eqs[i]] += rl[i];
     }
     if (K) {
       const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Kl =
-          -B.transpose() * MinvC;
+          -B.transpose() * MinvC - Q;
       K->add(std::span<const int>(eqs), Kl.data());
     }
   }

@@ -5,13 +5,29 @@
 //   momentum:   - (v, n^f . sigma)_G                                      [G_u-sigma, eq. 36]
 //   stress:     - (gamma, (sigma + p I) / (2 mu))_O+ + (gamma, eps(u))_O+
 //               - (n^f . gamma, u - g)_G = 0              [eq. 33-35, 37, 39; g = d_dot]
+//   continuity: - (q, (u - g) . n^f)_G                    [not in the paper; see below]
 // (n^f the fluid's outward normal on the interface G, O+ the cell's fluid part). The stress
 // equation is linear and local, so sigma is condensed exactly (eq. 83): with the cell matrices
 //   M = (gamma, sigma/(2 mu))_O+,  C = (gamma, eps(u))_O+ - (gamma, p I/(2 mu))_O+ - (n^f.gamma,
 //   u)_G, B = (n^f.gamma, v)_G,  c = (n^f.gamma, g)_G: sigma = M^-1 (C x + c),   R_u += -B^T sigma,
-//   J += -B^T M^-1 C    (A_uu, A_up, eq. 84-85).
-// Condensed, the term is a consistency flux plus the positive lifting penalty 2 mu |R(u - g)|^2,
-// which makes the method stable without a parameter.
+//   J += -B^T M^-1 C    (A_uu, A_up, eq. 84-85),  R_p += -Q x + q_g,  J += -Q  (A_pu)
+// with Q = (q, v.n^f)_G, q_g = (q, g.n^f)_G. Condensed, the momentum term is the consistency
+// flux (the projection of the stress is exact: eps(u_h), p_h lie in the sigma space) plus the
+// positive lifting penalty 2 mu |R(u - g)|^2, which makes the method stable without a parameter.
+//
+// The continuity term. In the paper's form the pressure test functions do not see the
+// interface: the momentum equation has the pressure's interface term (v.n^f, p)_G (inside
+// n^f.sigma) but the continuity equation not its partner, so the pressure-velocity coupling of a
+// cut cell is not skew-symmetric and the discrete pressure near the interface depends on how the
+// interface cuts the cell. Measured without it: DFG 2D-1 lift errors -34, +18, +45, +12 % over
+// h = 8e-3 ... 2.5e-3, and a moving circle's drag oscillating by up to 60 % per third of a cell;
+// with it -5.0, -0.05, +6.6, +0.4 % (as Nitsche's +26, +3.8, +2.5, +1.7 %) and a smooth drag
+// (tests/fluid/xfem/xfem_dfg_long.cpp, xfem_moving_test.cpp). Scaling the lifting penalty up
+// (x3, x10, x30) without the term only halves the scatter (+18, +9, +6 % at h = 3.5e-3); with it
+// the scaling does not help, so the method stays parameter-free. The same term is Nitsche's
+// (fluid/xfem/NitscheInterface.hpp) and the adjoint pressure term of the viscous-stress variant
+// of this multiplier in 4C (Schott's MHVS). It makes q = 1 give int_O+ div u_h = int_G (u_h -
+// g).n^f: mass balance with the body's flux, no longer int div u_h = 0.
 //
 // sigma space: per cell, the tensor polynomials of the cell's order (Q_p on quadrilaterals and
 // hexahedra, P_p on simplices) in physical coordinates, scaled about the cell's centre — on
@@ -24,11 +40,9 @@
 // times that of an uncut cell; without it (w = 0, the paper's form) the penalty grows like
 // |G_K|^2 / |O+_K| and the condition number without bound as the cut fraction goes to zero.
 // Measured (tests/fluid/xfem/xfem_small_cut_test.cpp, cuts down to 1e-8): the Jacobian's
-// condition estimate saturates at 37 / 8.5 / 4.9 times its value for a 10 % cut with w = 0.01 /
-// 0.05 / 0.1 and grows like 1/eps with w = 0 and no ghost penalty. Agglomerating small cells'
-// stress fields with a neighbour's (tried first) also bounds it. Known weakness: the DFG 2D-1
-// lift from this traction scatters by 10-45 % over a mesh sequence whatever w (drag converges;
-// tests/fluid/xfem/xfem_dfg_long.cpp).
+// condition estimate saturates with w = 0.05 and grows like 1/eps with w = 0 and no ghost
+// penalty. Agglomerating small cells' stress fields with a neighbour's (tried first) also
+// bounds it.
 
 // The force of the fluid on the structure at an interface point is sigma n^s (n^s = -n^f,
 // the structure's outward normal): h_FSI of the paper (the traction above eq. 51).
@@ -38,7 +52,7 @@
 // pseudo-stress -p I + mu grad u (a full tensor; the same strong equations for incompressible
 // flow). Only the matching pair is consistent where the interface does not move rigidly, and
 // coercive: condensed, the term is >= mu |G(u)|^2 + kappa |R(u - g)|^2 with G the form's
-// gradient (Kovasznay rates with the mismatched pair drop to L2 1.6; DFG lift is off by 30 %).
+// gradient (Kovasznay rates with the mismatched pair drop to L2 1.6).
 #include <Eigen/Dense>
 #include <vector>
 

@@ -6,7 +6,8 @@ namespace fsci::fluid::xfem {
 // How u = d_dot is imposed on the embedded interface.
 //  lagrange_multiplier: the stress-based multiplier of Gerstenberger & Wall (the paper, eq.
 //    21-25, 33-40): a stress field sigma, discontinuous per element, condensed on the element
-//    (eq. 83); no penalty parameter.
+//    (eq. 83); no penalty parameter. Plus the continuity equation's interface term
+//    -(q, (u - g).n)_G, which the paper's form lacks (fluid/xfem/StressMultiplier.hpp).
 //  nitsche: symmetric Nitsche (Burman & Fernandez; Massing et al. 2014 for Stokes) with the
 //    penalty nitsche_penalty * mu / h and an inflow term rho max(-u.n, 0).
 enum class EmbeddedMethod { lagrange_multiplier, nitsche };

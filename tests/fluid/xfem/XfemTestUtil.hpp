@@ -106,6 +106,31 @@ Errors errors(const XfemFluidField& f, const VecFn& u_ex, const GradFn& gu_ex,
   return {std::sqrt(eu), std::sqrt(eg), std::sqrt(ep)};
 }
 
+// The flux of u_h - g through the embedded interface, int_G (u_h - g).n^f (n^f the fluid's
+// outward normal, g constant): with the continuity equation's interface term -(q, (u - g).n^f)_G
+// of both embedded methods, the test function q = 1 gives int_O+ div u_h = this flux exactly
+// (the stabilizations vanish for constant q), the discrete mass balance.
+inline double interface_slip_flux(const XfemFluidField& f, const double* g) {
+  const core::Mesh& mesh = f.mesh();
+  const int D = mesh.dim;
+  const auto u = f.nodal_velocity();
+  const auto& blk = mesh.blocks[0];
+  const int nn = blk.nodes_per_cell();
+  double total = 0;
+  for (const CutCellRule& r : f.cut_rules().rules()) {
+    const auto nodes = blk.cell(r.cell);
+    for (int q = 0; q < r.boundary.size(); ++q) {
+      const double* N = r.ub.values(q);
+      for (int i = 0; i < D; ++i) {
+        double ui = 0;
+        for (int a = 0; a < nn; ++a) ui += N[a] * u[nodes[a] * D + i];
+        total -= r.boundary.weights[q] * (ui - g[i]) * r.boundary.normal[3 * q + i];
+      }
+    }
+  }
+  return total;
+}
+
 inline double rate(double coarse, double fine) {
   return std::log2(coarse / fine);
 }

@@ -1,7 +1,7 @@
 // DFG 2D-1 embedded (configs/dfg-2d-1-xfem.yaml): a mesh sequence converging toward the
 // reference (John & Matthies 2001: c_D = 5.57953523384, c_L = 0.010618948146) for both embedded
-// methods, and the lift for Nitsche (the multiplier's is a known failure). Cell size h around the
-// cylinder, 3h at the walls and the inflow, max(12h, 0.03) at the outflow.
+// methods, drag and lift. Cell size h around the cylinder, 3h at the walls and the inflow,
+// max(12h, 0.03) at the outflow.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -38,9 +38,9 @@ Result run(const std::string& method, double h) {
   return {row["c_d"], row["c_l"], f.dofs().num_dofs()};
 }
 
-// Measured (h = 8e-3, 5e-3, 3.5e-3, 2.5e-3; 8.4k to 84k DOFs): c_D errors multiplier 9.1e-3,
-// 2.3e-3, 1.1e-3, 3.1e-4; Nitsche 1.0e-2, 3.3e-3, 1.5e-3, 7.0e-4. c_L errors Nitsche +26 %,
-// +3.8 %, +2.5 %, +1.7 %; multiplier -34 %, +18 %, +45 %, +12 % (see below).
+// Measured (h = 8e-3, 5e-3, 3.5e-3, 2.5e-3; 8.4k to 84k DOFs): c_D errors multiplier 8.5e-3,
+// 2.7e-3, 1.3e-3, 5.9e-4; Nitsche 1.0e-2, 3.3e-3, 1.5e-3, 7.0e-4. c_L errors Nitsche +26 %,
+// +3.8 %, +2.5 %, +1.7 %; multiplier -5.0 %, -0.05 %, +6.6 %, +0.4 %.
 TEST(XfemDfg2d1Long, DragConvergesForBothMethods) {
   for (const std::string m : {"lagrange-multiplier", "nitsche"}) {
     double prev = 1;
@@ -65,16 +65,21 @@ TEST(XfemDfg2d1Long, NitscheLiftConverges) {
   EXPECT_LT(prev, 0.03);
 }
 
-// Known failure: the lift from the stress-based multiplier does not converge on this mesh
-// sequence (errors -34 %, +18 %, +45 %, +12 %), while its drag does (above) and Nitsche's lift
-// does. The scatter does not depend on embedded.fictitious_weight (0, 0.01, 0.05, 0.2 give the
-// same lifts to within 10 % of the reference value at h = 5e-3 and 3.5e-3), so it is not the
-// small-cut treatment; the cause is open. The bound is c_L within 10 %.
-TEST(XfemDfg2d1Long, DISABLED_MultiplierLiftConverges) {
+// The lift is 0.2 % of the drag, a difference of large tractions of both signs, and its error
+// depends on how the interface cuts the cells for both methods, by a few per cent: measured at
+// h = 8e-3, 5e-3, 4.5e-3, 4e-3, 3.5e-3, 3e-3, 2.5e-3 multiplier -5.0, -0.05, +4.9, +2.2, +6.6,
+// +1.6, +0.4 %; Nitsche (at 5e-3 ... 3e-3) +3.8, +6.7, +5.2, +2.5, +2.9 %. So the sequence is not
+// monotone; asserted: the 10 % on every mesh from h = 5e-3 on, and 2 % on the finest.
+// (Before the stress-based multiplier had the continuity equation's interface term,
+// fluid/xfem/StressMultiplier.hpp, its lift errors here were -34 %, +18 %, +45 %, +12 %.)
+TEST(XfemDfg2d1Long, MultiplierLiftConverges) {
+  double e = 1;
   for (double h : {0.005, 0.0035, 0.0025}) {
     const Result r = run("lagrange-multiplier", h);
-    EXPECT_LT(std::abs(r.cl - kCl) / kCl, 0.1) << "h = " << h;
+    e = std::abs(r.cl - kCl) / kCl;
+    EXPECT_LT(e, 0.1) << "h = " << h;
   }
+  EXPECT_LT(e, 0.02);
 }
 
 }  // namespace

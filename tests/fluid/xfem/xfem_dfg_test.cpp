@@ -6,10 +6,9 @@
 //   c_D = 5.57953523384, c_L = 0.010618948146, Delta p = p(0.15, 0.2) - p(0.25, 0.2) =
 //   0.11752016697.
 // The issue asks for c_D within 1 % and c_L within 10 %. Measured on the scene's mesh (30,129
-// DOFs): multiplier c_D 5.59130 (+2.1e-3), c_L 0.010589 (-0.3 %), Delta p 0.117304 (-1.8e-3),
-// 5 Newton iterations; Nitsche c_D 5.59126 (+2.1e-3), c_L 0.010956 (+3.2 %). The multiplier's
-// lift is asserted for Nitsche only: on other meshes the multiplier's lift is off by 10-45 %
-// (tests/fluid/xfem/xfem_dfg_long.cpp, a known failure), so its good value here is not evidence.
+// DOFs): multiplier c_D 5.59041 (+1.9e-3), c_L 0.010531 (-0.8 %), Delta p 0.116845 (-5.7e-3),
+// 5 Newton iterations; Nitsche c_D 5.59126 (+2.1e-3), c_L 0.010956 (+3.2 %), Delta p 0.117283
+// (-2.0e-3). The lift's convergence over a mesh sequence: tests/fluid/xfem/xfem_dfg_long.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,18 +38,20 @@ std::map<std::string, double> solve(const std::string& method, int max_iteration
   // The fluid volume is the channel minus the 512-gon, exactly.
   const double polygon = 0.5 * 512 * 0.05 * 0.05 * std::sin(2 * M_PI / 512);
   EXPECT_NEAR(row["fluid_volume"], 2.2 * 0.41 - polygon, 1e-12);
-  // int div u_h over the fluid: zero to round-off for the multiplier (no interface term in the
-  // continuity equation, so q = 1 tests it exactly; measured 5e-18); for Nitsche the flux of
-  // (u_h - g).n through the cylinder (the continuity equation's interface term; measured
-  // 4.8e-6), bounded by 1e-3 of the inflow Q = 0.082.
-  EXPECT_LT(std::abs(row["mass_defect"]), method == "nitsche" ? 1e-3 * 0.082 : 1e-12);
+  // Mass balance: int div u_h over the fluid equals the flux of (u_h - g).n through the
+  // cylinder (the continuity equation's interface term, both methods) to round-off; the flux
+  // itself (measured 2.2e-6 multiplier, 4.8e-6 Nitsche) is bounded by 1e-3 of the inflow 0.082.
+  const double g[3] = {0, 0, 0};
+  EXPECT_NEAR(row["mass_defect"], test::interface_slip_flux(f, g), 1e-13);
+  EXPECT_LT(std::abs(row["mass_defect"]), 1e-3 * 0.082);
   EXPECT_LT(std::abs(row["c_d"] - kCd) / kCd, 1e-2);
   EXPECT_LT(std::abs(dp - kDp) / kDp, 1e-2);
   return row;
 }
 
-TEST(XfemDfg2d1, StressMultiplierDragOnTheSceneMesh) {
-  solve("lagrange-multiplier", 7);
+TEST(XfemDfg2d1, StressMultiplierDragAndLiftOnTheSceneMesh) {
+  const auto row = solve("lagrange-multiplier", 7);
+  EXPECT_LT(std::abs(row.at("c_l") - kCl) / kCl, 0.1);
 }
 
 TEST(XfemDfg2d1, NitscheDragAndLiftOnTheSceneMesh) {

@@ -8,8 +8,8 @@
 // which only the symmetric form's flux matches where the interface does not move rigidly
 // (with the Laplacian form the multiplier gives L2 rates of 1.6-1.7 here). Optimal rates for
 // p = 1 (Burman & Hansbo 2012; Massing et al. 2014): velocity L2 2, H1 1, asserted between the
-// two finest meshes for the stress-based multiplier and for Nitsche (observed: 1.98 / 1.00 and
-// 1.97 / 1.00 between 24 and 48 cells; 1.99 / 1.00 for both between 48 and 96).
+// two finest meshes for the stress-based multiplier and for Nitsche (observed: 1.97 / 1.00 for
+// both between 24 and 48 cells; pressure L2 1.93 and 1.90).
 #include <gtest/gtest.h>
 
 #include <cstdio>

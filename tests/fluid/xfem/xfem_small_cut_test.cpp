@@ -5,7 +5,7 @@
 // 1-norm condition number estimate (Hager's method on its LU factors) and the solution stay
 // bounded as eps -> 0 (Burman & Hansbo 2012; Massing et al. 2014): asserted as cond(eps) <=
 // 20 cond(0.1), no growth between 1e-4 and 1e-8, and |u|, |p| within 2 x their eps = 0.1
-// values. Measured: multiplier 5.4e4 -> 4.6e5 (saturated from 1e-4 on), Nitsche 4.6e4 ->
+// values. Measured: multiplier 3.1e4 -> 4.5e5 (saturated from 1e-4 on), Nitsche 4.6e4 ->
 // 1.5e5. Without the stabilizations the estimate grows like 1/eps (the multiplier with weight
 // 0 and no ghost penalty: 2e7 at 1e-2, 2e15 at 1e-6, where Newton no longer converges).
 #include <gtest/gtest.h>
