@@ -9,6 +9,7 @@
 #include "core/config/SolverConfig.hpp"
 #include "core/expr/Expression.hpp"
 #include "core/log/Log.hpp"
+#include "core/mesh/CellLength.hpp"
 #include "core/mesh/MeshFromConfig.hpp"
 #include "core/mesh/PointLocator.hpp"
 #include "structure/StartValueCheck.hpp"
@@ -20,6 +21,11 @@ namespace {
 // From this Poisson ratio on, standard linear cells lock noticeably (Cook's membrane, quad4
 // 16 x 16 at 0.499: -10 % and more, tests/structure/verification/locking_test.cpp).
 constexpr double kLockingPoissonRatio = 0.49;
+// From this cell aspect ratio on, linear cells that bend lock (shear locking): a hex8 cantilever
+// with cells 100 times longer than thick deflects 76 % too little, with cubes 3 %
+// (tests/structure/verification/extremes_test.cpp). Lower ratios lock too, less; the graded
+// contact meshes (configs/hertz-2d.yaml: up to 37.5, under compression, not bending) stay quiet.
+constexpr double kLockingAspectRatio = 50;
 
 using core::ConfigNode;
 using core::InputError;
@@ -176,6 +182,18 @@ BodyConfig parse_body(const ConfigNode& n, int index, const core::FieldContext& 
                      : "quadratic cells (tri6, tet10; or quad4/hex8 with technology: fbar)");
         break;
       }
+  // Long, thin linear cells: bending makes them shear (parasitic shear), the same silent
+  // stiffening, with or without F-bar (which cures volumetric locking only); say so before the run.
+  bool linear = false;
+  for (const auto& blk : b.mesh.blocks) linear = linear || core::cell_order(blk.type) == 1;
+  const double aspect = linear ? core::largest_cell_aspect_ratio(b.mesh) : 0.0;
+  if (aspect >= kLockingAspectRatio)
+    core::logger("structure")
+        ->warn(
+            "{}: cells of aspect ratio up to {:.3g}: long, thin linear cells lock if the body "
+            "bends (shear locking, with or without F-bar: bending deflections far too small); "
+            "use quadratic cells (quad9, hex27, tri6, tet10), or more cells along the long side",
+            n.path(), aspect);
   return b;
 }
 

@@ -192,4 +192,31 @@ double smallest_cell_length(const Mesh& mesh) {
   return std::isfinite(h2) ? std::sqrt(h2) : 0.0;
 }
 
+double largest_cell_aspect_ratio(const Mesh& mesh) {
+  double ratio = 0;
+  for (const CellBlock& b : mesh.blocks) {
+    const CellType lt = linear_cell_type(b.type);
+    const int nf = cell_num_faces(lt);
+    for (int c = 0; c < b.num_cells(); ++c) {
+      const auto cell = b.cell(c);
+      double lo = std::numeric_limits<double>::infinity(), hi = 0;
+      // The edges: consecutive vertices of each facet (a facet is itself an edge in 2D).
+      for (int f = 0; f < nf; ++f) {
+        const auto fn = cell_face_nodes(lt, f);
+        const int m = static_cast<int>(fn.size());
+        for (int k = 0; k < (m == 2 ? 1 : m); ++k) {
+          const double* a = mesh.node(cell[fn[k]]);
+          const double* d = mesh.node(cell[fn[(k + 1) % m]]);
+          const double dx = a[0] - d[0], dy = a[1] - d[1], dz = a[2] - d[2];
+          const double l2 = dx * dx + dy * dy + dz * dz;
+          lo = std::min(lo, l2);
+          hi = std::max(hi, l2);
+        }
+      }
+      if (lo > 0 && std::isfinite(lo)) ratio = std::max(ratio, std::sqrt(hi / lo));
+    }
+  }
+  return ratio;
+}
+
 }  // namespace fsci::core

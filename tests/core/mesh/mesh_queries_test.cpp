@@ -1,9 +1,11 @@
-// extract_boundary, find_inverted_cells and mesh_volume on generated meshes.
+// extract_boundary, find_inverted_cells, mesh_volume and the cell lengths (smallest length,
+// largest aspect ratio) on generated meshes.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
+#include "core/mesh/CellLength.hpp"
 #include "core/mesh/Mesh.hpp"
 #include "core/mesh/generators/Structured.hpp"
 
@@ -82,6 +84,25 @@ TEST(MeshQueries, SlightlyCurvedButValidCellPasses) {
   EXPECT_TRUE(find_inverted_cells(m).empty());
   m.node(mid)[1] = 0.9;
   EXPECT_EQ(find_inverted_cells(m).size(), 1u);
+}
+
+// Longest over shortest edge: squares and cubes 1; 20 x 1 cut into 8 x 40 cells (2.5 x 0.025)
+// 100, in quad4 and quad9 (the vertices count) and in 3D; a triangle of a square's half: sqrt 2.
+TEST(MeshQueries, LargestCellAspectRatio) {
+  EXPECT_NEAR(largest_cell_aspect_ratio(make_rectangle(0, 0, 1, 1, 4, 4, CellType::quad4)), 1.0,
+              1e-12);
+  EXPECT_NEAR(largest_cell_aspect_ratio(make_rectangle(0, 0, 20, 1, 8, 40, CellType::quad4)), 100.0,
+              1e-9);
+  EXPECT_NEAR(largest_cell_aspect_ratio(make_rectangle(0, 0, 20, 1, 8, 40, CellType::quad9)), 100.0,
+              1e-9);
+  EXPECT_NEAR(largest_cell_aspect_ratio(make_box({0, 0, 0}, {1, 1, 1}, {2, 2, 2}, CellType::hex8)),
+              1.0, 1e-12);
+  EXPECT_NEAR(
+      largest_cell_aspect_ratio(make_box({0, 0, 0}, {20, 1, 1}, {8, 40, 1}, CellType::hex27)),
+      100.0, 1e-9);
+  EXPECT_NEAR(largest_cell_aspect_ratio(make_rectangle(0, 0, 1, 1, 1, 1, CellType::tri3)),
+              std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(largest_cell_aspect_ratio(Mesh{}), 0.0);
 }
 
 }  // namespace

@@ -9,11 +9,14 @@
 //  - a suddenly loaded cantilever (generalized-alpha) with dt from 1e-6 to 1e-1 of the P-wave
 //    transit time of a cell: over the first steps the tip moves as 1/2 a0 t^2 (a0 the consistent
 //    initial acceleration).
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
 #include "../support/TestSupport.hpp"
 #include "core/mesh/generators/Shapes.hpp"
+#include "core/mesh/generators/Structured.hpp"
 
 namespace fsci::structure::extremes {
 
@@ -101,6 +104,40 @@ inline Outcome slender_cantilever(double L, int nx, int ny, double E = 1e5, doub
   c.neumann.push_back(load);
   StructureField f(std::move(c));
   return run(f, 1, 1.0, tip_monitor(L, 0.5));
+}
+
+// Timoshenko's tip deflection of a 3D cantilever of length L with a square section H x H under an
+// end shear force P (nu = 0: no Poisson coupling between the section's directions, so the
+// beam's E is the solid's): P L^3 / (3 E I) + P L / (k G A), I = H^4 / 12, A = H^2, k = 5/6.
+inline double timoshenko_tip_3d(double L, double H, double E, double P) {
+  const double G = E / 2;
+  return P * L * L * L / (3 * E * H * H * H * H / 12) + P * L / (5.0 / 6.0 * G * H * H);
+}
+
+// A linear 3D cantilever [0, L] x [0, 1] x [0, 1] (nu = 0), clamped at x = 0, a shear traction
+// on x = L with resultant P = 1e-4 E, nx x ny x nz cells of `type`; `distortion` moves the
+// interior vertices by up to that fraction of the smallest cell size (seeded): the deflection at
+// the centre of the loaded end.
+inline Outcome slender_cantilever_3d(double L, std::array<int, 3> n, CellType type,
+                                     double distortion = 0, double E = 1e5) {
+  StructureConfig c = test::base_config(3);
+  c.newton.abs_residual = 0;
+  c.newton.rel_residual = 1e-10;
+  core::Mesh mesh = core::make_box({0, 0, 0}, {L, 1, 1}, n, type);
+  if (distortion > 0) {
+    const double h = std::min({L / n[0], 1.0 / n[1], 1.0 / n[2]});
+    test::distort_interior_vertices(mesh, h, distortion, 11);
+  }
+  c.bodies.push_back(test::make_body(std::move(mesh), MaterialModel::linear, E, 0.0));
+  c.dirichlet.push_back(test::clamp("xmin", {0, 1, 2}));
+  NeumannConfig load;
+  load.boundary = {0, "xmax", true};
+  load.traction = VectorFunction::constant({0, -1e-4 * E, 0});
+  c.neumann.push_back(load);
+  StructureField f(std::move(c));
+  MonitorConfig m = tip_monitor(L, 0.5);
+  m.point = std::array<double, 3>{L, 0.5, 0.5};
+  return run(f, 1, 1.0, m);
 }
 
 // The P-wave transit time of one cell of the dynamic cantilever below: h / c, h = 0.5,

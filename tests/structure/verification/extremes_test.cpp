@@ -61,6 +61,59 @@ TEST(StructureExtremes, CellsOfAspectRatio100) {
   EXPECT_NEAR(-square.value, beam, 0.01 * beam);
 }
 
+// 3D, hex27: cells of aspect ratio 100 (8 x 40 x 1 on a 20 x 1 x 1 cantilever, 2.5 x 0.025 x 1)
+// and cubes (40 x 2 x 2) against Timoshenko's beam (nu = 0, square section): measured 3.20038
+// (-0.14 %) and 3.20472 (-0.00 %) against 3.20480.
+TEST(StructureExtremes, Hex27CellsOfAspectRatio100In3D) {
+  const double beam = timoshenko_tip_3d(20, 1, 1e5, 1e-4 * 1e5);
+  const Outcome cubes = slender_cantilever_3d(20, {40, 2, 2}, CellType::hex27);
+  const Outcome flat = slender_cantilever_3d(20, {8, 40, 1}, CellType::hex27);
+  std::printf("hex27 cubes: %.6g, aspect 100: %.6g, Timoshenko %.6g\n", -cubes.value, -flat.value,
+              beam);
+  ASSERT_TRUE(cubes.converged) << cubes.failure;
+  ASSERT_TRUE(flat.converged) << flat.failure;
+  EXPECT_NEAR(-cubes.value, beam, 0.005 * beam);
+  EXPECT_NEAR(-flat.value, beam, 0.005 * beam);
+}
+
+// 3D, hex8: cubes converge to Timoshenko's beam (80 x 4 x 4: -3.0 %; 160 x 8 x 8, in
+// extremes_long.cpp: -0.8 %), but cells of aspect ratio 100 lock in bending (shear locking:
+// 8 x 40 x 1 gives -76 %). The run converges to that wrong value without a NaN; the set-up warns
+// of it with the remedy (tests/app/remedy_test.cpp: LongThinLinearCellsWarnOfShearLocking).
+TEST(StructureExtremes, Hex8CubesConvergeAndCellsOfAspectRatio100Lock) {
+  const double beam = timoshenko_tip_3d(20, 1, 1e5, 1e-4 * 1e5);
+  const Outcome cubes = slender_cantilever_3d(20, {80, 4, 4}, CellType::hex8);
+  const Outcome flat = slender_cantilever_3d(20, {8, 40, 1}, CellType::hex8);
+  std::printf("hex8 cubes: %.6g, aspect 100: %.6g, Timoshenko %.6g\n", -cubes.value, -flat.value,
+              beam);
+  ASSERT_TRUE(cubes.converged) << cubes.failure;
+  ASSERT_TRUE(flat.converged) << flat.failure;
+  EXPECT_NEAR(-cubes.value, beam, 0.04 * beam);
+  EXPECT_LT(-flat.value, 0.3 * beam);  // locked: the warning's case
+  EXPECT_GT(-flat.value, 0.0);
+}
+
+// 3D distorted cells: interior vertices moved by up to 30 % of the smallest cell size. hex27
+// (20 x 2 x 2, 40 x 4 x 4) stays within 1e-4 of Timoshenko (measured -0.01 %, -0.00 %); hex8
+// (80 x 4 x 4) -4.1 % against -3.0 % undistorted, approaching the beam under refinement (160 x 8
+// x 8 distorted: -1.2 %, extremes_long.cpp).
+TEST(StructureExtremes, DistortedCellsIn3D) {
+  const double beam = timoshenko_tip_3d(20, 1, 1e5, 1e-4 * 1e5);
+  for (const std::array<int, 3> n : {std::array<int, 3>{20, 2, 2}, std::array<int, 3>{40, 4, 4}}) {
+    const Outcome o = slender_cantilever_3d(20, n, CellType::hex27, 0.3);
+    std::printf("hex27 distorted %dx%dx%d: %.6g (Timoshenko %.6g)\n", n[0], n[1], n[2], -o.value,
+                beam);
+    ASSERT_TRUE(o.converged) << o.failure;
+    EXPECT_NEAR(-o.value, beam, 1e-3 * beam);
+  }
+  const Outcome regular = slender_cantilever_3d(20, {80, 4, 4}, CellType::hex8);
+  const Outcome distorted = slender_cantilever_3d(20, {80, 4, 4}, CellType::hex8, 0.3);
+  std::printf("hex8 80x4x4: regular %.6g, distorted %.6g\n", -regular.value, -distorted.value);
+  ASSERT_TRUE(distorted.converged) << distorted.failure;
+  EXPECT_NEAR(-distorted.value, -regular.value, 0.02 * beam);
+  EXPECT_NEAR(-distorted.value, beam, 0.05 * beam);
+}
+
 // Interior vertices moved by up to 30 % of the cell size: the deflection approaches the regular
 // mesh's under refinement (measured: 8 x 8 +2.9 %, 16 x 16 +2.3 % against the regular 16 x 16).
 TEST(StructureExtremes, DistortedCells) {
