@@ -9,6 +9,7 @@
 #include "core/log/Log.hpp"
 #include "core/mesh/PointLocator.hpp"
 #include "fluid/FluidAssembler.hpp"
+#include "fluid/FluidTimeScale.hpp"
 #include "fluid/StaticCondensation.hpp"
 #include "fluid/TimeHistory.hpp"
 #include "spdlog/fmt/fmt.h"
@@ -43,6 +44,28 @@ class FluidField::System : public core::NewtonSystem {
 };
 
 namespace {
+
+// From this Reynolds number on, a failed stationary solve names the continuation remedies.
+constexpr double kStationaryRemedyReynolds = 100;
+
+// A stationary Newton solve at a high Reynolds number often starts outside Newton's region of
+// convergence (the lid-driven cavity at Re = 1000 from the Stokes solution:
+// tests/fluid/verification/test_extremes.cpp): what a user does then. Empty when the solve is
+// transient, was stopped by a signal, or the Reynolds number is below 100.
+std::string stationary_remedy(const FluidConfig& cfg, const std::string& failure, double t) {
+  if (cfg.scheme != TimeScheme::stationary || failure.find("no convergence") == std::string::npos)
+    return "";
+  const FlowScale f = flow_scale(cfg, t);
+  if (!(f.reynolds >= kStationaryRemedyReynolds)) return "";
+  return fmt::format(
+      "; a stationary solve at Re = U L / nu = {:.3g} (U = {:.3g}, the largest prescribed "
+      "speed; L = {:.3g}, the domain's extent) can start too far from the solution for "
+      "Newton: continue in the driving data (scale the prescribed velocity by t and take "
+      "time.steps: 2 to 10 up to time.end: 1, each step starting from the last), or "
+      "nonlinear.picard_iterations: 5 before Newton, or march to the steady state in time "
+      "(time_integration.scheme: bdf2)",
+      f.reynolds, f.speed, f.length);
+}
 
 // Every cell (block, cell) with a node among `nodes`.
 std::vector<std::pair<int, int>> touching_cells(const core::Mesh& mesh,
@@ -371,7 +394,9 @@ core::SolveReport FluidField::solve_step(const core::InterfaceData& input,
   rep.converged = last_newton_.converged;
   rep.iterations = last_newton_.iterations;
   last_iterations_ = last_newton_.iterations;
-  if (!rep.converged) rep.failure = "fluid: " + last_newton_.failure;
+  if (!rep.converged)
+    rep.failure =
+        "fluid: " + last_newton_.failure + stationary_remedy(cfg_, last_newton_.failure, t_new_);
   log->debug("fluid step t = {}: {} iterations, |r| = {:.3e}", t_new_, rep.iterations,
              last_newton_.residual_norms.empty() ? 0.0 : last_newton_.residual_norms.back());
   if (!cfg_.interface.empty()) output.forces = interface_forces();

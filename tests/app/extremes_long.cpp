@@ -5,11 +5,15 @@
 // and finite, or stopped with a message — never a NaN, a hang or a crash.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <fstream>
 #include <sstream>
 
+#include "fluid/verification/GhiaCavity.hpp"
 #include "fluid/verification/Poiseuille.hpp"
+#include "fluid/verification/TaylorGreen.hpp"
 #include "spdlog/fmt/fmt.h"
 #include "structure/verification/Extremes.hpp"
 #include "support/RunApp.hpp"
@@ -82,6 +86,36 @@ TEST(ExtremesTable, WritesBenchResultsExtremesMd) {
                                  fmt::format("{:g} ({}×{})", (20.0 / nx) / (1.0 / ny), nx, ny),
                                  "quad9", o, beam, fmt::format("{:.6g} (Timoshenko)", beam)));
   }
+  // 3D: a 20 x 1 x 1 linear cantilever (nu = 0), Timoshenko's beam; cubes and cells of aspect
+  // ratio 100, hex27 and hex8 (hex8 locks in bending when long and thin: the set-up warns).
+  const double beam3 = timoshenko_tip_3d(20, 1, 1e5, 10);
+  struct Beam3 {
+    std::array<int, 3> n;
+    CellType type;
+    double distortion;
+  };
+  for (const Beam3& c :
+       {Beam3{{40, 2, 2}, CellType::hex27, 0}, Beam3{{8, 40, 1}, CellType::hex27, 0},
+        Beam3{{80, 4, 4}, CellType::hex8, 0}, Beam3{{160, 8, 8}, CellType::hex8, 0},
+        Beam3{{8, 40, 1}, CellType::hex8, 0}, Beam3{{20, 2, 2}, CellType::hex27, 0.3},
+        Beam3{{40, 4, 4}, CellType::hex27, 0.3}, Beam3{{80, 4, 4}, CellType::hex8, 0.3},
+        Beam3{{160, 8, 8}, CellType::hex8, 0.3}}) {
+    Outcome o = slender_cantilever_3d(20, c.n, c.type, c.distortion);
+    o.value = -o.value;
+    const double aspect = std::max({20.0 / c.n[0], 1.0 / c.n[1], 1.0 / c.n[2]}) /
+                          std::min({20.0 / c.n[0], 1.0 / c.n[1], 1.0 / c.n[2]});
+    Row r = structure_row(c.distortion > 0 ? "distorted cells, 3D (cantilever 20×1×1)"
+                                           : "cell aspect ratio, 3D (cantilever 20×1×1)",
+                          c.distortion > 0
+                              ? fmt::format("vertices moved ≤ {:g} h ({}×{}×{})", c.distortion,
+                                            c.n[0], c.n[1], c.n[2])
+                              : fmt::format("{:g} ({}×{}×{})", aspect, c.n[0], c.n[1], c.n[2]),
+                          std::string(fsci::core::cell_name(c.type)), o, beam3,
+                          fmt::format("{:.6g} (Timoshenko)", beam3));
+    if (c.type == CellType::hex8 && aspect >= 10)
+      r.outcome += "; locks in bending — the set-up warns: use quadratic cells";
+    rows.push_back(r);
+  }
   // Distorted cells.
   const Outcome regular = cook(CellType::quad9, 8, Technology::standard, 0.3);
   for (double d : {0.1, 0.2, 0.3, 0.4})
@@ -109,6 +143,45 @@ TEST(ExtremesTable, WritesBenchResultsExtremesMd) {
       EXPECT_TRUE(r.converged) << tech << " Re " << re;
       rows.push_back(row);
     }
+  // Time step against the decay time of the Taylor-Green vortex (Q2/Q1 16 x 16).
+  for (const std::string scheme : {"bdf2", "theta 0.5"})
+    for (double f : {1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1}) {
+      const int steps = f < 1e-3 ? 3 : 10;
+      const auto r = fsci::fluid::extremes::taylor_green(
+          f, steps, scheme == "bdf2" ? "{scheme: bdf2}" : "{scheme: theta, theta: 0.5}", 16);
+      rows.push_back(Row{
+          "dt / τ (Taylor–Green, τ = 1/(2ν), 16×16)", fmt::format("{:g} × {} steps", f, steps),
+          "quad9 taylor-hood " + scheme,
+          r.converged ? fmt::format("L2 error u {:.1e}, p {:.1e} (relative); decay error {:.1e}",
+                                    r.u_error, r.p_error, r.decay_error)
+                      : "—",
+          "exact (decay e^(−2νt))", "", std::to_string(r.iterations),
+          r.converged ? "converged" : "stopped: " + r.failure});
+      EXPECT_TRUE(r.converged) << scheme << " " << f;
+    }
+  // The lid-driven cavity at Re = 1000 against Ghia et al.: at once, and with a continuation in
+  // the lid speed (the remedy the failure names).
+  std::vector<double> coarse;
+  for (auto [cells, steps] :
+       {std::pair{32, 1}, std::pair{32, 2}, std::pair{32, 5}, std::pair{64, 2}}) {
+    const auto r = fsci::fluid::extremes::cavity_re1000(cells, steps);
+    std::string vs;
+    if (cells == 32 && r.converged) coarse = r.samples;
+    if (cells == 64 && r.converged && coarse.size() == r.samples.size()) {
+      double d = 0;
+      for (size_t k = 0; k < coarse.size(); ++k)
+        d = std::max(d, std::abs(coarse[k] - r.samples[k]));
+      vs = fmt::format("; max difference from 32×32 {:.2e}", d);
+    }
+    rows.push_back(
+        Row{"cavity Re = 1000 (Ghia et al. 1982)",
+            steps == 1 ? "at once" : fmt::format("lid ramped over {} steps", steps),
+            fmt::format("quad9 taylor-hood {}×{}", cells, cells),
+            r.converged ? fmt::format("max deviation {:.2e}{}", r.max_deviation, vs) : "—",
+            "Ghia's centrelines (5 decimals)", "", std::to_string(r.iterations),
+            r.converged ? "converged" : "stopped: " + r.failure});
+    EXPECT_TRUE(r.converged || !r.failure.empty());
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -122,10 +195,20 @@ TEST(ExtremesTable, WritesBenchResultsExtremesMd) {
         "Iterations: Newton iterations summed over the steps.\n\n"
      << "| group | parameter | element | result | expected | deviation | iterations | outcome "
         "|\n|---|---|---|---|---|---|---|---|\n";
-  for (const auto& r : rows)
+  // A '|' inside a cell (a norm in a failure message) would end it.
+  auto cell = [](std::string t) {
+    for (size_t i = t.find('|'); i != std::string::npos; i = t.find('|', i + 2))
+      t.replace(i, 1, "\\|");
+    return t;
+  };
+  for (auto r : rows) {
+    for (std::string* c : {&r.group, &r.parameter, &r.element, &r.result, &r.expected, &r.deviation,
+                           &r.iterations, &r.outcome})
+      *c = cell(*c);
     md << "| " << r.group << " | " << r.parameter << " | " << r.element << " | " << r.result
        << " | " << r.expected << " | " << r.deviation << " | " << r.iterations << " | " << r.outcome
        << " |\n";
+  }
   md << fmt::format("\nAll {} cases in {:.0f} s.\n", rows.size(), seconds);
   std::ofstream(std::string(FSCI_SOURCE_DIR) + "/bench/results/extremes.md") << md.str();
   std::printf("%s", md.str().c_str());
