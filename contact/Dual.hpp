@@ -6,7 +6,8 @@
 // The mortar integrals (D, M, weighted gaps) of one slave/master element pair are evaluated
 // once in Dual<N> arithmetic, N = the pair's nodal coordinates and slave nodal normals; the
 // gradients are their consistent linearization (Popp et al. 2009/2010 derive the same terms by
-// hand). Generic code is written for a scalar type S (double or Dual<N>) and reads values with
+// hand). In 3D that is the reference pass (MortarOptions::dual_linearization); the default one
+// keeps only the per-element and per-pair quantities in Dual<N> (MortarPair3DLinearization.hpp). Generic code is written for a scalar type S (double or Dual<N>) and reads values with
 // value(s); comparisons and branches always use values, so the derivative is the one of the
 // branch taken (the generalized derivative at kinks).
 #include <Eigen/Core>

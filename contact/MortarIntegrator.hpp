@@ -3,7 +3,9 @@
 // rigid plane), in two passes per Newton iteration:
 //   values(in, out)            every slave element against its search candidates in double
 //                              arithmetic: D_j, weighted gaps G_j and M_jl per slave node;
-//   linearize(in, select, J, out)  the elements with select[e] true again in Dual arithmetic:
+//   linearize(in, select, J, out)  the elements with select[e] true again, with derivatives
+//                              (2D: Dual arithmetic; 3D: linearize_pair_3d, Dual numbers only
+//                              for the per-element and per-pair quantities):
 //                              the gap derivatives dG_j (kept per node for the constraint rows)
 //                              and the contact stiffness
 //                                d/dd [ z_j D_j n_j ] (slave rows),  -d/dd [ z_j M_jl n_j ]

@@ -8,6 +8,7 @@
 #include "contact/MortarIntegrator.hpp"
 #include "contact/MortarPair2D.hpp"
 #include "contact/MortarPair3D.hpp"
+#include "contact/MortarPair3DLinearization.hpp"
 #include "contact/RigidPlanePair.hpp"
 
 namespace fsci::contact::detail {
@@ -41,21 +42,37 @@ inline int local_index(const std::vector<int>& sorted, int v) {
 }
 
 // J(rows, cols) += K (row-major) for the entries whose row and column are equations; every such
-// entry must be in J's pattern (MortarContact::extend_pattern reserves them).
+// entry must be in J's pattern (MortarContact::extend_pattern reserves them). J is stored by
+// columns: the rows are sorted once (into `order`, a workspace), then each column is found by
+// one binary search and its rows by a forward walk.
 inline void add_to_pattern(core::SparseMatrix& J, const std::vector<int>& rows,
-                           const std::vector<int>& cols, const double* K) {
+                           const std::vector<int>& cols, const double* K, std::vector<int>& order) {
   const size_t nc = cols.size();
+  order.clear();
+  for (size_t i = 0; i < rows.size(); ++i)
+    if (rows[i] >= 0) order.push_back(static_cast<int>(i));
+  if (order.empty()) return;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return rows[a] < rows[b]; });
+  const int* outer = J.eigen().outerIndexPtr();
+  const int* inner = J.eigen().innerIndexPtr();
   double* val = J.values();
-  for (size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i] < 0) continue;
-    for (size_t j = 0; j < nc; ++j) {
-      const double v = K[i * nc + j];
-      if (v == 0.0 || cols[j] < 0) continue;
-      const int64_t p = J.find(rows[i], cols[j]);
-      if (p < 0)
-        throw std::logic_error("contact: tangent entry (" + std::to_string(rows[i]) + ", " +
-                               std::to_string(cols[j]) + ") is not in the pattern");
-      val[p] += v;
+  auto missing = [&](int r, int c) {
+    throw std::logic_error("contact: tangent entry (" + std::to_string(r) + ", " +
+                           std::to_string(c) + ") is not in the pattern");
+  };
+  for (size_t j = 0; j < nc; ++j) {
+    const int c = cols[j];
+    if (c < 0) continue;
+    const int* p = nullptr;
+    const int* e = inner + outer[c + 1];
+    for (const int i : order) {
+      const double v = K[static_cast<size_t>(i) * nc + j];
+      if (v == 0.0) continue;
+      const int r = rows[i];
+      if (!p) p = std::lower_bound(inner + outer[c], e, r);
+      while (p != e && *p < r) ++p;
+      if (p == e || *p != r) missing(r, c);
+      val[p - inner] += v;
     }
   }
 }
@@ -64,7 +81,7 @@ inline void add_to_pattern(core::SparseMatrix& J, const std::vector<int>& rows,
 // slave patch nodes `ls` then the master nodes `lm`, D components each.
 template <int D>
 struct ElementScatter {
-  std::vector<int> rows, cols;
+  std::vector<int> rows, cols, order;
   std::vector<double> K;
   void add(const ContactSurface& slave, const ContactSurface* master, std::span<const int> snodes,
            const std::vector<int>& ls, const std::vector<int>& lm, const LinearizationInput& lin,
@@ -111,7 +128,7 @@ struct ElementScatter {
           for (int q = 0; q < nc; ++q) k[q] += f * d[q];
         }
       }
-    add_to_pattern(J, rows, cols, K.data());
+    add_to_pattern(J, rows, cols, K.data(), order);
   }
 };
 
@@ -123,7 +140,7 @@ void add_normal_derivative_terms(const ContactSurface& slave, const ContactSurfa
                                  const MortarNodeData& out, core::SparseMatrix& J) {
   const core::DofMap& dofs = *lin.dofs;
   auto eq = [&](int dof) { return dof < 0 ? -1 : dofs.equation(dof); };
-  std::vector<int> rows(D), cols;
+  std::vector<int> rows(D), cols, order;
   std::vector<double> K;
   for (int j = 0; j < slave.num_nodes(); ++j) {
     const double zj = (*lin.z)[j];
@@ -141,12 +158,12 @@ void add_normal_derivative_terms(const ContactSurface& slave, const ContactSurfa
     };
     for (int c = 0; c < D; ++c) rows[c] = eq(slave.dofs[j][c]);
     fill(lin.weight * zj * out.D[j]);
-    add_to_pattern(J, rows, cols, K.data());
+    add_to_pattern(J, rows, cols, K.data(), order);
     if (!master) continue;
     for (const auto& [l, m] : out.M[j]) {
       for (int c = 0; c < D; ++c) rows[c] = eq(master->dofs[l][c]);
       fill(-lin.weight * zj * m);
-      add_to_pattern(J, rows, cols, K.data());
+      add_to_pattern(J, rows, cols, K.data(), order);
     }
   }
 }
@@ -158,6 +175,8 @@ class PairIntegrator final : public MortarIntegrator {
   using L = PairLayout<ns, nm, D>;
   static constexpr int N = L::size;
   using AD = Dual<N>;
+  using PG = PairGradients<ns, nm>;
+  using GD = Dual<(ns + nm) * D>;  // positions only: [slave (ns x D), master (nm x D)]
   template <class S>
   using Slave = std::conditional_t<D == 2, Slave2D<TS, S>, Slave3D<TS, S>>;
 
@@ -222,23 +241,51 @@ class PairIntegrator final : public MortarIntegrator {
     Slave<AD> s;
     std::array<Vec<AD, D>, ns> xs, n;
     std::array<Vec<AD, D>, nm> xm;
+    // 3D without Dual points: Dual<GN> over the positions only (linearize_pair_3d's layout).
+    const bool fast = D == 3 && !in.options.dual_linearization;
+    Slave<GD> sg;
+    std::array<Vec<GD, D>, ns> xg, ng;
+    std::array<Vec<GD, D>, nm> xmg;
     std::vector<int> ls, lm;
     for (int f = 0; f < sl.num_faces(); ++f) {
       if (!select[f]) continue;
       const int b = (*in.cand_offsets)[f], e = (*in.cand_offsets)[f + 1];
       if (b == e) continue;
       const auto face = sl.face(f);
-      for (int a = 0; a < ns; ++a)
-        for (int i = 0; i < D; ++i) {
-          xs[a][i] = AD::variable(sl.x(i, face[a]), L::slave_x + a * D + i);
-          n[a][i] = AD::variable(nn.n[face[a]][i], L::slave_n + a * D + i);
-        }
-      prepare<AD>(xs, n, s);
+      if (fast) {
+        for (int a = 0; a < ns; ++a)
+          for (int i = 0; i < D; ++i) {
+            xg[a][i] = GD::variable(sl.x(i, face[a]), a * D + i);
+            ng[a][i] = GD(nn.n[face[a]][i]);
+          }
+        prepare<GD>(xg, ng, sg);
+      } else {
+        for (int a = 0; a < ns; ++a)
+          for (int i = 0; i < D; ++i) {
+            xs[a][i] = AD::variable(sl.x(i, face[a]), L::slave_x + a * D + i);
+            n[a][i] = AD::variable(nn.n[face[a]][i], L::slave_n + a * D + i);
+          }
+        prepare<AD>(xs, n, s);
+      }
       results_.clear();
+      grads_.clear();
       masters_.clear();
       for (int k = b; k < e; ++k) {
         const int m = (*in.cand_master)[k];
         const auto mf = ms.face(m);
+        if constexpr (D == 3) {
+          if (fast) {
+            for (int l = 0; l < nm; ++l)
+              for (int i = 0; i < D; ++i)
+                xmg[l][i] = GD::variable(ms.x(i, mf[l]), (ns + l) * D + i);
+            grads_.emplace_back();
+            if (linearize_pair_3d<TS, TM>(sg, xmg, in.options, grads_.back()))
+              masters_.push_back(m);
+            else
+              grads_.pop_back();
+            continue;
+          }
+        }
         for (int l = 0; l < nm; ++l)
           for (int i = 0; i < D; ++i)
             xm[l][i] = AD::variable(ms.x(i, mf[l]), L::master_x + l * D + i);
@@ -265,24 +312,37 @@ class PairIntegrator final : public MortarIntegrator {
       dD_.assign(static_cast<size_t>(ns) * nc, 0.0);
       dG_.assign(static_cast<size_t>(ns) * nc, 0.0);
       dM_.assign(static_cast<size_t>(ns) * nl * nc, 0.0);
+      // Local columns of the face's nodes and of their normals' patches.
+      int ca[ns], pb[ns + 1];
+      pcol_.clear();
+      for (int a = 0; a < ns; ++a) {
+        ca[a] = local_index(ls, face[a]) * D;
+        pb[a] = static_cast<int>(pcol_.size());
+        const int j = face[a];
+        for (int k = nn.offsets[j]; k < nn.offsets[j + 1]; ++k)
+          pcol_.push_back(local_index(ls, nn.patch[k]) * D);
+      }
+      pb[ns] = static_cast<int>(pcol_.size());
       // Chain rule: gradient slots -> local columns (normals through their patch derivative).
-      auto scatter = [&](const AD& F, double* row, const int* mcol) {
+      // In 3D only the weighted gaps depend on the nodal normals (the segmentation projects
+      // along n0); in 2D the segment ends are projected along them, so D and M do too.
+      auto scatter = [&](const double* F, double* row, const int* mcol, bool normals) {
         for (int a = 0; a < ns; ++a) {
-          const int ca = local_index(ls, face[a]) * D;
-          for (int i = 0; i < D; ++i) row[ca + i] += F.d[L::slave_x + a * D + i];
-          const int j = face[a];
-          for (int k = nn.offsets[j]; k < nn.offsets[j + 1]; ++k) {
-            const int cp = local_index(ls, nn.patch[k]) * D;
-            const Eigen::Matrix3d& B = nn.dn[k];
+          for (int i = 0; i < D; ++i) row[ca[a] + i] += F[L::slave_x + a * D + i];
+          if (D == 3 && !normals) continue;
+          const int k0 = nn.offsets[face[a]];
+          for (int k = pb[a]; k < pb[a + 1]; ++k) {
+            const int cp = pcol_[k];
+            const Eigen::Matrix3d& B = nn.dn[k0 + k - pb[a]];
             for (int c = 0; c < D; ++c) {
-              const double g = F.d[L::slave_n + a * D + c];
+              const double g = F[L::slave_n + a * D + c];
               if (g == 0.0) continue;
               for (int i = 0; i < D; ++i) row[cp + i] += g * B(c, i);
             }
           }
         }
         for (int l = 0; l < nm; ++l)
-          for (int i = 0; i < D; ++i) row[mcol[l] + i] += F.d[L::master_x + l * D + i];
+          for (int i = 0; i < D; ++i) row[mcol[l] + i] += F[L::master_x + l * D + i];
       };
       for (size_t p = 0; p < masters_.size(); ++p) {
         const auto mf = ms.face(masters_[p]);
@@ -291,12 +351,17 @@ class PairIntegrator final : public MortarIntegrator {
           mloc[l] = local_index(lm, mf[l]);
           mcol[l] = static_cast<int>(ls.size() + mloc[l]) * D;
         }
-        const auto& r = results_[p];
+        const bool fast = !grads_.empty();
         for (int a = 0; a < ns; ++a) {
-          scatter(r.D[a], dD_.data() + static_cast<size_t>(a) * nc, mcol);
-          scatter(r.G[a], dG_.data() + static_cast<size_t>(a) * nc, mcol);
-          for (int l = 0; l < nm; ++l)
-            scatter(r.M[a][l], dM_.data() + (static_cast<size_t>(a) * nl + mloc[l]) * nc, mcol);
+          const double* dD = fast ? grads_[p].g[PG::D(a)].data() : results_[p].D[a].d.data();
+          const double* dG = fast ? grads_[p].g[PG::G(a)].data() : results_[p].G[a].d.data();
+          scatter(dD, dD_.data() + static_cast<size_t>(a) * nc, mcol, false);
+          scatter(dG, dG_.data() + static_cast<size_t>(a) * nc, mcol, true);
+          for (int l = 0; l < nm; ++l) {
+            const double* dM =
+                fast ? grads_[p].g[PG::M(a, l)].data() : results_[p].M[a][l].d.data();
+            scatter(dM, dM_.data() + (static_cast<size_t>(a) * nl + mloc[l]) * nc, mcol, false);
+          }
         }
       }
       for (int a = 0; a < ns; ++a) {
@@ -319,8 +384,9 @@ class PairIntegrator final : public MortarIntegrator {
   }
 
  private:
-  std::vector<PairIntegrals<ns, nm, AD>> results_;
-  std::vector<int> masters_;
+  std::vector<PairIntegrals<ns, nm, AD>> results_;  // the Dual pass (2D; 3D reference)
+  std::vector<PairGradients<ns, nm>> grads_;        // the 3D pass without Dual points
+  std::vector<int> masters_, pcol_;
   std::vector<double> dD_, dG_, dM_;
   ElementScatter<D> scatter_;
 };

@@ -21,6 +21,10 @@ struct MortarOptions {
   // 3D clipping: vertices closer than this times the slave element's size to an edge line (or
   // to a vertex) lie on it (PolygonClipping.hpp).
   double clip_tolerance = 1e-10;
+  // 3D: linearize with Dual numbers through every quadrature point (integrate_pair_3d in
+  // Dual<N>) instead of linearize_pair_3d (MortarPair3DLinearization.hpp). Same derivatives,
+  // about ten times slower: the reference the tests and bench/bench_contact compare against.
+  bool dual_linearization = false;
 };
 
 template <int NS, int NM, class S>

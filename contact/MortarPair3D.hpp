@@ -63,11 +63,12 @@ namespace detail {
 
 // Projects the plane point y along n onto element T (positions X): x_T(xi) = y + alpha n.
 // Newton on (xi, alpha) in double; then, for Dual scalars, one step with the Dual residual at
-// the converged point (the implicit function theorem: exact first derivatives).
+// the converged point (the implicit function theorem: exact first derivatives). For double
+// scalars `Ji`, if given, receives the inverse of d(x_T(xi) - alpha n)/d(xi, alpha) there.
 template <core::CellType T, class S>
 bool project_along(const std::array<Vec<S, 3>, FaceInfo<T>::nodes>& X,
                    const std::array<Vec<double, 3>, FaceInfo<T>::nodes>& Xv, const Vec<S, 3>& y,
-                   const Vec<S, 3>& n, S xi[2], S& alpha) {
+                   const Vec<S, 3>& n, S xi[2], S& alpha, Eigen::Matrix3d* Ji = nullptr) {
   constexpr int nn = FaceInfo<T>::nodes;
   const Vec<double, 3> yv = values_of(y), nv = values_of(n);
   const auto c = FaceInfo<T>::center();
@@ -99,6 +100,7 @@ bool project_along(const std::array<Vec<S, 3>, FaceInfo<T>::nodes>& X,
     xi[0] = z[0];
     xi[1] = z[1];
     alpha = z[2];
+    if (Ji) *Ji = J.inverse();
   } else {
     // Residual with Dual data at the converged (double) point; its value is ~0.
     const auto xp = interpolate<nn, 3>(X, N);
@@ -120,19 +122,23 @@ bool project_along(const std::array<Vec<S, 3>, FaceInfo<T>::nodes>& X,
 
 }  // namespace detail
 
-// Adds the pair's integrals to `out`; false if the projections do not overlap or the elements
-// face away from each other.
+// The segmentation of one pair in the slave's auxiliary plane: the clip polygon P[0..m) and
+// its vertex centroid c, in scalar S (the topology is decided on values).
+template <class S>
+struct Segment3D {
+  int m = 0;
+  std::array<std::array<S, 2>, max_clip_vertices> P;
+  std::array<S, 2> c;
+};
+
+// Fills `seg`; false if the projections do not overlap or the elements face away from each
+// other. xm_v: the master positions' values.
 template <core::CellType TS, core::CellType TM, class S>
-bool integrate_pair_3d(const Slave3D<TS, S>& s,
-                       const std::array<Vec<S, 3>, FaceInfo<TM>::nodes>& xm,
-                       const MortarOptions& opt,
-                       PairIntegrals<FaceInfo<TS>::nodes, FaceInfo<TM>::nodes, S>& out) {
-  constexpr int ns = FaceInfo<TS>::nodes, nm = FaceInfo<TM>::nodes;
+bool segment_pair_3d(const Slave3D<TS, S>& s, const std::array<Vec<S, 3>, FaceInfo<TM>::nodes>& xm,
+                     const std::array<Vec<double, 3>, FaceInfo<TM>::nodes>& xm_v,
+                     const MortarOptions& opt, Segment3D<S>& seg) {
+  constexpr int nm = FaceInfo<TM>::nodes;
   constexpr int vs = FaceInfo<TS>::vertices, vm = FaceInfo<TM>::vertices;
-  std::array<Vec<double, 3>, ns> xs_v;
-  std::array<Vec<double, 3>, nm> xm_v;
-  for (int a = 0; a < ns; ++a) xs_v[a] = values_of(s.x[a]);
-  for (int l = 0; l < nm; ++l) xm_v[l] = values_of(xm[l]);
   const Vec<double, 3> n0v = values_of(s.n0);
   {
     const auto c = FaceInfo<TM>::center();
@@ -166,16 +172,36 @@ bool integrate_pair_3d(const Slave3D<TS, S>& s,
   std::array<ClipVertex, max_clip_vertices> cv;
   double cxy[max_clip_vertices][2];
   const int m = clip_convex_polygons(s.pv, vs, pmv, vm, eps, 1e-12 * s.area, cv, cxy);
+  seg.m = m;
   if (m == 0) return false;
-  std::array<std::array<S, 2>, max_clip_vertices> P;
-  std::array<S, 2> c = {S(0.0), S(0.0)};
+  seg.c = {S(0.0), S(0.0)};
   for (int i = 0; i < m; ++i) {
-    P[i] = clip_vertex_position<S>(cv[i], s.p.data(), vs, pm.data(), vm);
-    c[0] += P[i][0];
-    c[1] += P[i][1];
+    seg.P[i] = clip_vertex_position<S>(cv[i], s.p.data(), vs, pm.data(), vm);
+    seg.c[0] += seg.P[i][0];
+    seg.c[1] += seg.P[i][1];
   }
-  c[0] /= static_cast<double>(m);
-  c[1] /= static_cast<double>(m);
+  seg.c[0] /= static_cast<double>(m);
+  seg.c[1] /= static_cast<double>(m);
+  return true;
+}
+
+// Adds the pair's integrals to `out`; false if the projections do not overlap or the elements
+// face away from each other.
+template <core::CellType TS, core::CellType TM, class S>
+bool integrate_pair_3d(const Slave3D<TS, S>& s,
+                       const std::array<Vec<S, 3>, FaceInfo<TM>::nodes>& xm,
+                       const MortarOptions& opt,
+                       PairIntegrals<FaceInfo<TS>::nodes, FaceInfo<TM>::nodes, S>& out) {
+  constexpr int ns = FaceInfo<TS>::nodes, nm = FaceInfo<TM>::nodes;
+  std::array<Vec<double, 3>, ns> xs_v;
+  std::array<Vec<double, 3>, nm> xm_v;
+  for (int a = 0; a < ns; ++a) xs_v[a] = values_of(s.x[a]);
+  for (int l = 0; l < nm; ++l) xm_v[l] = values_of(xm[l]);
+  Segment3D<S> seg;
+  if (!segment_pair_3d<TS, TM>(s, xm, xm_v, opt, seg)) return false;
+  const int m = seg.m;
+  const auto& P = seg.P;
+  const auto& c = seg.c;
 
   const core::QuadratureRule& rule = core::quadrature(core::Shape::triangle, opt.triangle_degree);
   bool any = false;

@@ -8,6 +8,7 @@
 
 #include "contact/MortarPair2D.hpp"
 #include "contact/MortarPair3D.hpp"
+#include "contact/MortarPair3DLinearization.hpp"
 
 namespace fsci::contact::test {
 
@@ -101,6 +102,69 @@ void check_pair_derivatives(const PairData<TS, TM>& p, double h = 1e-6, double t
       for (int l = 0; l < nm; ++l)
         EXPECT_NEAR(ad.M[j][l].d[k], (plus.M[j][l] - minus.M[j][l]) / (2 * h), tol * scale)
             << "M " << j << "," << l << " var " << k;
+    }
+  }
+}
+
+// The 3D pair linearization without Dual points (linearize_pair_3d) against the Dual pass
+// through every point (the same derivative: to round-off, `tol` relative to the largest
+// gradient entry) and against central differences of the double evaluation (`fd_tol` relative
+// to max D_j, step h).
+template <core::CellType TS, core::CellType TM>
+void check_pair_linearization(const PairData<TS, TM>& p, double tol = 1e-12, double h = 1e-6,
+                              double fd_tol = 2e-6) {
+  using PD = PairData<TS, TM>;
+  constexpr int ns = PD::ns, nm = PD::nm, N = PD::L::size;
+  using PG = PairGradients<ns, nm>;
+  PairIntegrals<ns, nm, Dual<N>> ad;
+  ASSERT_TRUE((evaluate_pair<TS, TM, Dual<N>>(p, ad)));
+  const std::vector<double> v = p.flat();
+  using GD = Dual<3 * (ns + nm)>;  // positions only: [slave, master]
+  std::array<Vec<GD, 3>, ns> xs, nrm;
+  std::array<Vec<GD, 3>, nm> xm;
+  int k = 0, slot = 0;
+  for (auto& a : xs)
+    for (auto& c : a) c = GD::variable(v[k++], slot++);
+  for (auto& a : nrm)
+    for (auto& c : a) c = GD(v[k++]);
+  for (auto& a : xm)
+    for (auto& c : a) c = GD::variable(v[k++], slot++);
+  Slave3D<TS, GD> s;
+  prepare_slave_3d<TS>(xs, nrm, s);
+  PG lin;
+  ASSERT_TRUE((linearize_pair_3d<TS, TM>(s, xm, MortarOptions{}, lin)));
+  double gscale = 0, scale = 0;
+  for (int j = 0; j < ns; ++j) {
+    gscale = std::max({gscale, ad.D[j].d.template lpNorm<Eigen::Infinity>(),
+                       ad.G[j].d.template lpNorm<Eigen::Infinity>()});
+    scale = std::max(scale, std::abs(ad.D[j].v));
+    for (int l = 0; l < nm; ++l)
+      gscale = std::max(gscale, ad.M[j][l].d.template lpNorm<Eigen::Infinity>());
+  }
+  ASSERT_GT(gscale, 0.0);
+  for (int q = 0; q < N; ++q) {
+    PairIntegrals<ns, nm, double> plus, minus;
+    PD pq = p;
+    std::vector<double> w = v;
+    w[q] += h;
+    pq.set_flat(w);
+    ASSERT_TRUE((evaluate_pair<TS, TM, double>(pq, plus)));
+    w[q] -= 2 * h;
+    pq.set_flat(w);
+    ASSERT_TRUE((evaluate_pair<TS, TM, double>(pq, minus)));
+    for (int j = 0; j < ns; ++j) {
+      EXPECT_NEAR(lin.g[PG::D(j)][q], ad.D[j].d[q], tol * gscale) << "D " << j << " var " << q;
+      EXPECT_NEAR(lin.g[PG::G(j)][q], ad.G[j].d[q], tol * gscale) << "G " << j << " var " << q;
+      EXPECT_NEAR(lin.g[PG::D(j)][q], (plus.D[j] - minus.D[j]) / (2 * h), fd_tol * scale)
+          << "D " << j << " var " << q;
+      EXPECT_NEAR(lin.g[PG::G(j)][q], (plus.G[j] - minus.G[j]) / (2 * h), fd_tol * scale)
+          << "G " << j << " var " << q;
+      for (int l = 0; l < nm; ++l) {
+        EXPECT_NEAR(lin.g[PG::M(j, l)][q], ad.M[j][l].d[q], tol * gscale)
+            << "M " << j << "," << l << " var " << q;
+        EXPECT_NEAR(lin.g[PG::M(j, l)][q], (plus.M[j][l] - minus.M[j][l]) / (2 * h), fd_tol * scale)
+            << "M " << j << "," << l << " var " << q;
+      }
     }
   }
 }

@@ -1,7 +1,8 @@
 // The assembled linearization of the contact pair against central differences: the contact
 // stiffness d/dd sum_j z_j (D_j n_j, -M_jl n_j) (integrator, normals' chain rule, scatter into
 // the tangent) and the weighted gap derivatives dG_j/dd, on bent non-matching interfaces in
-// 2D (line2, line3) and 3D (quad4, tri3).
+// 2D (line2, line3) and 3D (quad4, tri3); in 3D also the pass without Dual points against the
+// Dual pass (MortarOptions::dual_linearization).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -81,6 +82,30 @@ TEST_P(Linearization, ContactStiffnessAndGapDerivatives) {
   cp.integrator->linearize(cp.input(opt), lin, all, &J, cp.data);
   const Eigen::MatrixXd Jd = Eigen::MatrixXd(J.eigen());
   const auto dG = cp.data.dG;
+  if (c.dim == 3) {
+    // The 3D pass without Dual points (linearize_pair_3d) gives the Dual pass's tangent and gap
+    // derivatives to round-off: 1e-12 of the largest entry.
+    MortarOptions dual = opt;
+    dual.dual_linearization = true;
+    core::SparseMatrix Jdual;
+    Jdual.set_pattern(n, cols);
+    MortarNodeData data = cp.data;
+    cp.integrator->linearize(cp.input(dual), lin, all, &Jdual, data);
+    const Eigen::MatrixXd Jr = Eigen::MatrixXd(Jdual.eigen());
+    ASSERT_GT(Jr.lpNorm<Eigen::Infinity>(), 0.0);
+    EXPECT_LE((Jd - Jr).lpNorm<Eigen::Infinity>(), 1e-12 * Jr.lpNorm<Eigen::Infinity>());
+    double gmax = 0, gdiff = 0;
+    for (int j = 0; j < cp.slave.num_nodes(); ++j) {
+      ASSERT_EQ(dG[j].size(), data.dG[j].size()) << "node " << j;
+      for (size_t q = 0; q < dG[j].size(); ++q) {
+        ASSERT_EQ(dG[j][q].first, data.dG[j][q].first);
+        gmax = std::max(gmax, std::abs(data.dG[j][q].second));
+        gdiff = std::max(gdiff, std::abs(dG[j][q].second - data.dG[j][q].second));
+      }
+    }
+    ASSERT_GT(gmax, 0.0);
+    EXPECT_LE(gdiff, 1e-12 * gmax);
+  }
 
   const double h = 1e-6;
   double fscale = f0.lpNorm<Eigen::Infinity>(), gscale = 0;

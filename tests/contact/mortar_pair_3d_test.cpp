@@ -100,6 +100,7 @@ TEST(MortarPair3D, DerivativesWarpedQuad4) {
   p.xm[2][2] -= 0.03;
   p.nrm = {{{0.05, 0.02, -1}, {-0.03, 0.06, -1}, {0.01, -0.04, -1}, {0.07, 0.0, -1}}};
   test::check_pair_derivatives(p, 1e-6, 2e-6);
+  test::check_pair_linearization(p);
 }
 
 TEST(MortarPair3D, DerivativesTri3Quad4) {
@@ -108,6 +109,7 @@ TEST(MortarPair3D, DerivativesTri3Quad4) {
   p.nrm = {{{0.02, 0.01, -1}, {0.0, 0.05, -1}, {-0.04, 0.0, -1}}};
   p.xm = {{{0.1, 0.05, -0.03}, {0.9, -0.1, -0.02}, {0.8, 0.7, -0.04}, {-0.1, 0.6, -0.02}}};
   test::check_pair_derivatives(p, 1e-6, 2e-6);
+  test::check_pair_linearization(p);
 }
 
 TEST(MortarPair3D, DerivativesQuad4Tri3) {
@@ -116,6 +118,7 @@ TEST(MortarPair3D, DerivativesQuad4Tri3) {
   for (auto& n : p.nrm) n = {0.01, -0.02, -1};
   p.xm = {{{0.1, 0.1, -0.02}, {0.95, 0.2, -0.03}, {0.3, 0.9, -0.01}}};
   test::check_pair_derivatives(p, 1e-6, 2e-6);
+  test::check_pair_linearization(p);
 }
 
 }  // namespace
