@@ -62,7 +62,7 @@ bool newton_1d(F&& eval, double& xi) {
     const double step = f / df;
     xi -= step;
     if (!(std::abs(xi) < 1e3)) return false;
-    if (std::abs(step) < 1e-14) return true;
+    if (std::abs(step) < 1e-12) return true;
   }
   return false;
 }

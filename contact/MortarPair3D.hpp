@@ -87,7 +87,7 @@ bool project_along(const std::array<Vec<S, 3>, FaceInfo<T>::nodes>& X,
     const Eigen::Vector3d step = J.inverse() * F;
     if (!step.allFinite()) return false;
     for (int i = 0; i < 3; ++i) z[i] -= step[i];
-    if (step.head<2>().lpNorm<Eigen::Infinity>() < 1e-14) {
+    if (step.head<2>().lpNorm<Eigen::Infinity>() < 1e-12) {
       core::ShapeFunctions<T>::values(z, N);
       core::ShapeFunctions<T>::gradients(z, dN);
       const Vec<double, 3> s1 = tangent<nn, 2, 3>(Xv, dN, 0), s2 = tangent<nn, 2, 3>(Xv, dN, 1);

@@ -44,18 +44,29 @@ TEST(ContactPatchScene, DeepPredictorPenetrationIsFound) {
   EXPECT_LT(run.contact->max_penetration(), 1e-12);
 }
 
-// Open defect, kept as the honest check: finer non-matching meshes (60 / 57 interface faces,
-// the predictor's 0.01 about 0.6 face deep) do not converge: the active set keeps changing
-// for 25 iterations (with 99 / 95 faces only 92 of the 100 slave nodes are active in the first
-// iteration although all penetrate by 0.01); 40 / 37 faces converge in one iteration to the
-// exact 1.0e4.
-TEST(ContactPatchScene, DISABLED_FineNonMatchingMeshesConverge) {
-  test::ContactRun run(
-      core::Config::load(std::string(FSCI_SOURCE_DIR) + "/configs/contact-patch-2d.yaml",
-                         {"fields.structure.bodies[0].mesh.cells=[60, 3]",
-                          "fields.structure.bodies[1].mesh.cells=[57, 3]"}));
-  ASSERT_TRUE(run.run());
-  EXPECT_NEAR(run.contact->contact_force().norm(), 1.0e4, 1e-10 * 1.0e4);
+// Finer non-matching meshes (60 / 57 and 99 / 95 interface faces, the predictor's 0.01 about
+// one face deep). They used to cycle for 25 iterations: the projections' Newton loops demanded a
+// last step below 1e-14 in parameter space, which round-off does not always reach where the
+// coordinates are near 1 and the faces small (x ulp / (h / 2) ~ 1e-14), so some slave faces
+// lost master segments (2D) or quadrature points (3D) at random, D_j fell short of the full
+// int N_j on fully covered nodes and the residual jumped between iterations. Now: the uniform
+// pressure E * 0.01 / 1.0 = 1.0e4 (the patch-test solution) at every slave node to 1e-10, in the
+// one iteration the linear problem needs after the active set is found.
+TEST(ContactPatchScene, FineNonMatchingMeshesConverge) {
+  for (const auto& [ns, nm] : {std::pair{60, 57}, std::pair{99, 95}}) {
+    test::ContactRun run(core::Config::load(
+        std::string(FSCI_SOURCE_DIR) + "/configs/contact-patch-2d.yaml",
+        {"fields.structure.bodies[0].mesh.cells=[" + std::to_string(ns) + ", 3]",
+         "fields.structure.bodies[1].mesh.cells=[" + std::to_string(nm) + ", 3]"}));
+    ASSERT_TRUE(run.run()) << ns << " / " << nm;
+    constexpr double p = 1.0e4;
+    const contact::ContactPair& cp = run.pair();
+    for (int j = 0; j < cp.slave.num_nodes(); ++j)
+      EXPECT_NEAR(cp.z[j], p, 1e-10 * p) << ns << " / " << nm << " node " << j;
+    EXPECT_NEAR(run.contact->contact_force().norm(), p, 1e-10 * p);
+    EXPECT_EQ(run.contact->active_nodes(), cp.slave.num_nodes());
+    EXPECT_LE(run.newton.back().iterations, 2) << ns << " / " << nm;
+  }
 }
 
 }  // namespace
