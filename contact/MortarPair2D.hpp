@@ -9,7 +9,9 @@
 // Templates on the element types and the scalar (double: values only; Dual: values and exact
 // derivatives). Calling order: prepare_slave_2d() once per slave element, then
 // integrate_pair_2d() for each master element near it.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "contact/DualBasis.hpp"
@@ -53,8 +55,12 @@ void prepare_slave_2d(const std::array<Vec<S, 2>, FaceInfo<TS>::nodes>& x,
 namespace detail {
 
 // Newton for f(xi) = 0 with f, f' from `eval(xi, f, df)`; false if it does not converge.
+// `scale`: the largest coordinate magnitude involved. f carries a round-off of about
+// eps * scale, so the last step can only shrink to about eps * scale / |f'| (1e-12 and more in
+// parameter space for faces of 1e-4 at coordinates near 1): the loop stops there, or below
+// 1e-12, where the next step would be at round-off anyway (quadratic convergence).
 template <class F>
-bool newton_1d(F&& eval, double& xi) {
+bool newton_1d(F&& eval, double& xi, double scale) {
   for (int it = 0; it < 20; ++it) {
     double f, df;
     eval(xi, f, df);
@@ -62,7 +68,8 @@ bool newton_1d(F&& eval, double& xi) {
     const double step = f / df;
     xi -= step;
     if (!(std::abs(xi) < 1e3)) return false;
-    if (std::abs(step) < 1e-12) return true;
+    const double floor = 64.0 * std::numeric_limits<double>::epsilon() * scale / std::abs(df);
+    if (std::abs(step) < std::max(1e-12, floor)) return true;
   }
   return false;
 }
@@ -84,6 +91,9 @@ bool integrate_pair_2d(const Slave2D<TS, S>& s,
     ns_v[a] = values_of(s.nrm[a]);
   }
   for (int l = 0; l < nm; ++l) xm_v[l] = values_of(xm[l]);
+  double scale = 0.0;  // the coordinates' magnitude (the projections' round-off)
+  for (const auto& p : xs_v) scale = std::max({scale, std::abs(p[0]), std::abs(p[1])});
+  for (const auto& p : xm_v) scale = std::max({scale, std::abs(p[0]), std::abs(p[1])});
   {
     const double eta0 = 0.0;
     double dN[nm];
@@ -110,7 +120,8 @@ bool integrate_pair_2d(const Slave2D<TS, S>& s,
   for (int e = 0; e < 2; ++e) {
     double xi = 0.0;
     const bool ok = detail::newton_1d(
-        [&](double z, double& f, double& df) { slave_f(xs_v, ns_v, xm_v[e], z, f, &df); }, xi);
+        [&](double z, double& f, double& df) { slave_f(xs_v, ns_v, xm_v[e], z, f, &df); }, xi,
+        scale);
     if (!ok) return false;
     double f, df;
     slave_f(xs_v, ns_v, xm_v[e], xi, f, &df);
@@ -147,7 +158,7 @@ bool integrate_pair_2d(const Slave2D<TS, S>& s,
           f = cross2(ym - xpv, nhv);
           df = cross2(tangent<nm, 1, 2>(xm_v, dNm, 0), nhv);
         },
-        eta);
+        eta, scale);
     if (!ok || !FaceInfo<TM>::inside(&eta, opt.projection_tolerance)) continue;
     S eta_s;
     {

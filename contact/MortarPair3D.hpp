@@ -14,6 +14,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "contact/DualBasis.hpp"
 #include "contact/MortarPair.hpp"
@@ -75,6 +76,9 @@ bool project_along(const std::array<Vec<S, 3>, FaceInfo<T>::nodes>& X,
   double z[3] = {c[0], c[1], 0.0};
   Eigen::Matrix3d J;
   double N[nn], dN[2 * nn];
+  double scale = std::max({std::abs(yv[0]), std::abs(yv[1]), std::abs(yv[2])});
+  for (const auto& p : Xv)
+    scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
   for (int it = 0;; ++it) {
     core::ShapeFunctions<T>::values(z, N);
     core::ShapeFunctions<T>::gradients(z, dN);
@@ -87,7 +91,11 @@ bool project_along(const std::array<Vec<S, 3>, FaceInfo<T>::nodes>& X,
     const Eigen::Vector3d step = J.inverse() * F;
     if (!step.allFinite()) return false;
     for (int i = 0; i < 3; ++i) z[i] -= step[i];
-    if (step.head<2>().lpNorm<Eigen::Infinity>() < 1e-12) {
+    // Converged below 1e-12 or at the round-off floor of F (about eps * scale), which the
+    // tangents' length turns into eps * scale / |t| in parameter space (see newton_1d, 2D).
+    const double floor = 64.0 * std::numeric_limits<double>::epsilon() * scale /
+                         std::sqrt(std::min(dot(t1, t1), dot(t2, t2)));
+    if (step.head<2>().lpNorm<Eigen::Infinity>() < std::max(1e-12, floor)) {
       core::ShapeFunctions<T>::values(z, N);
       core::ShapeFunctions<T>::gradients(z, dN);
       const Vec<double, 3> s1 = tangent<nn, 2, 3>(Xv, dN, 0), s2 = tangent<nn, 2, 3>(Xv, dN, 1);

@@ -3,6 +3,8 @@
 // derivatives against central differences on curved line3 and tilted line2 pairs.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "PairTestUtil.hpp"
 
 namespace fsci::contact {
@@ -40,6 +42,27 @@ TEST(MortarPair2D, StraightPartialOverlapClosedForm) {
     return s;
   }();
   EXPECT_NEAR(r.M[0][0], m00, 1e-14);
+}
+
+// Faces 1e-4 long at coordinates near 1 (the 2D bench at 1e4 slave nodes): the projections'
+// round-off in parameter space is about eps / 5e-5 = 4e-12 there, above a fixed 1e-12 stopping
+// step, which used to drop pairs at random (lost segments, D_j short of int N_j). A slave
+// face fully inside a slightly tilted, non-matching master face: D_0 + D_1 = the face's length
+// and sum_l M_jl = D_j, at 200 positions.
+TEST(MortarPair2D, SmallFacesFarFromTheOriginAreFullyCovered) {
+  constexpr double h = 1e-4;
+  for (int k = 0; k < 200; ++k) {
+    const double x0 = 0.9 + 0.37 * h * k;
+    PairData<CellType::line2, CellType::line2> p;
+    p.xs = {{{x0, 1e-9 * k}, {x0 + h, 1e-9 * k + 3e-9}}};
+    const double len = std::hypot(h, 3e-9);
+    for (auto& n : p.nrm) n = {3e-9 / len, -h / len};
+    p.xm = {{{x0 + 1.61 * h, -2e-7}, {x0 - 0.73 * h, -2.3e-7}}};
+    PairIntegrals<2, 2, double> r;
+    ASSERT_TRUE((test::evaluate_pair<CellType::line2, CellType::line2, double>(p, r))) << k;
+    EXPECT_NEAR(r.D[0] + r.D[1], len, 1e-10 * len) << k;
+    for (int j = 0; j < 2; ++j) EXPECT_NEAR(r.M[j][0] + r.M[j][1], r.D[j], 1e-10 * len) << k;
+  }
 }
 
 TEST(MortarPair2D, FacingAwayGivesNothing) {
