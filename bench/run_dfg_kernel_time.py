@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Where a long unsteady run spends its time in the kernel: DFG 2D-2 (configs/dfg-2d-2.yaml,
-quad9 Taylor-Hood on the level-0 channel, Crank-Nicolson, UMFPACK) for --steps steps, with the
-fsci binary built before `solver.threads` (--before, library default threads) and the current
-one (`auto`), one after the other in this invocation.
+quad9 Taylor-Hood on the level-0 channel, Crank-Nicolson, UMFPACK) for --steps steps with the
+current fsci binary (--fsci) and, if given, a binary built before `solver.threads` (--before,
+library default threads), one after the other in this invocation. Without --before, the table
+shows the figures issue 8 recorded for the old binary (800 steps) as the baseline.
 
 For every run: wall time (measured here), user and system time, minor and major page faults,
 voluntary and involuntary context switches (wait4). Then, to name the cause, a short run of each
@@ -10,7 +11,7 @@ binary (--strace-steps steps) under `strace -f -c`, which counts the system call
 threads: the calls that dominate the system time are listed.
 
 Usage:
-    bench/run_dfg_kernel_time.py --before PATH [--fsci PATH] [--steps 800] [--rounds 1]
+    bench/run_dfg_kernel_time.py [--before PATH] [--fsci PATH] [--steps 800] [--rounds 1]
                                  [--strace-steps 20] [--out FILE]
 """
 
@@ -28,6 +29,9 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_FSCI = os.path.join(REPO, "build", "release", "app", "fsci")
 SCENE = "configs/dfg-2d-2.yaml"
 DT = 0.01  # the scene's time step
+# Issue 8 ("Must measure"): the binary before `solver.threads`, 800 steps of this scene, as the
+# issue states them (wall 4 min 5 s, user 4 min 50 s, system 2 min 6 s; nothing else recorded).
+ISSUE_BEFORE = {"steps": 800, "wall": 245.0, "user": 290.0, "sys": 126.0}
 
 
 def shown(path):
@@ -69,8 +73,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fsci", default=DEFAULT_FSCI)
-    ap.add_argument("--before", required=True,
-                    help="an fsci binary built before solver.threads existed")
+    ap.add_argument("--before", default=None,
+                    help="an fsci binary built before solver.threads existed (default: the "
+                    "figures recorded in issue 8)")
     ap.add_argument("--steps", type=int, default=800)
     ap.add_argument("--rounds", type=int, default=1)
     ap.add_argument("--strace-steps", type=int, default=20,
@@ -78,7 +83,9 @@ def main():
     ap.add_argument("--out", default=os.path.join(REPO, "bench", "results",
                                                   "dfg-kernel-time.md"))
     args = ap.parse_args()
-    binaries = [("before (library defaults)", args.before), ("after (`auto`)", args.fsci)]
+    binaries = [("after (`auto`)", args.fsci)]
+    if args.before:
+        binaries.insert(0, ("before (library defaults)", args.before))
     for _, b in binaries:
         if not os.access(b, os.X_OK):
             sys.exit(f"not an executable: {b}")
@@ -104,12 +111,16 @@ def main():
 
     L = ["# DFG 2D-2, a long unsteady run: user, system and wall time before and after "
          "`solver.threads`\n"]
+    before_text = ("BEFORE: `app/fsci` built from the commit before `solver.threads`"
+                   if args.before else
+                   "no --before: the first row is the old binary's run as issue 8 recorded it")
     L.append(f"Written by `bench/run_dfg_kernel_time.py` on {started}: `{SCENE}` for "
              f"{args.steps} Crank-Nicolson steps (`--set time.end={args.steps * DT:.6g}`), "
-             f"{args.rounds} round(s), the two binaries one after the other. Command: "
-             f"`bench/run_dfg_kernel_time.py --before BEFORE --fsci "
-             f"{shown(args.fsci)} --steps {args.steps} --rounds {args.rounds}"
-             f"` (BEFORE: `app/fsci` built from the commit before `solver.threads`"
+             f"{args.rounds} round(s)" + (", the two binaries one after the other" if args.before
+                                          else "") + ". Command: "
+             f"`bench/run_dfg_kernel_time.py " + ("--before BEFORE " if args.before else "") +
+             f"--fsci {shown(args.fsci)} --steps {args.steps} --rounds {args.rounds}"
+             f"` ({before_text}"
              + ("; FSCI: a copy of `app/fsci` built from this commit" if shown(args.fsci) == "FSCI"
                 else "") + ").\n")
     L.append(f"* Machine: {cpu_model()}, {os.cpu_count()} hardware threads; load average before "
@@ -119,6 +130,11 @@ def main():
     L.append("| binary | round | wall [s] | user [s] | sys [s] | (user + sys) / wall | minor "
              "faults | major faults | voluntary / involuntary context switches | load before |")
     L.append("|---|---:|---:|---:|---:|---:|---:|---:|---|---|")
+    if not args.before:
+        b = ISSUE_BEFORE
+        L.append(f"| before (issue 8, {b['steps']} steps, as recorded) | - | {b['wall']:.1f} | "
+                 f"{b['user']:.1f} | {b['sys']:.1f} | {(b['user'] + b['sys']) / b['wall']:.2f} | "
+                 "- | - | - | - |")
     for name, rnd, m, la in runs:
         L.append(f"| {name} | {rnd + 1} | {m['wall']:.1f} | {m['user']:.1f} | {m['sys']:.1f} | "
                  f"{(m['user'] + m['sys']) / m['wall']:.2f} | {m['minflt']} | {m['majflt']} | "
