@@ -14,13 +14,16 @@ namespace fsci::core::test {
 
 enum class Storage { full, lower, upper };
 
+// Whether entry (row r, column c) is stored.
+inline bool stored(Storage storage, int r, int c) {
+  return storage == Storage::full || (storage == Storage::lower ? r >= c : r <= c);
+}
+
 // The 5-point pattern; `storage` keeps both triangles or one of them.
 inline void grid_pattern(SparseMatrix& A, int m, Storage storage = Storage::full) {
   const int n = m * m;
   SparsityBuilder b(n);
-  auto keep = [storage](int r, int c) {
-    return storage == Storage::full || (storage == Storage::lower ? r >= c : r <= c);
-  };
+  auto keep = [storage](int r, int c) { return stored(storage, r, c); };
   for (int j = 0; j < m; ++j)
     for (int i = 0; i < m; ++i) {
       const int p = i + m * j;
@@ -33,23 +36,29 @@ inline void grid_pattern(SparseMatrix& A, int m, Storage storage = Storage::full
   b.build(A);
 }
 
-// Values on an existing grid_pattern: entry (row p, column q) couples grid points p and q.
-inline void fill_grid(SparseMatrix& A, int m, double shift, double cx, double cy) {
+// Values on an existing grid_pattern of the same storage: entry (row p, column q) couples grid
+// points p and q. Entries of the triangle not stored are not added (the checked scatter of Debug
+// and sanitizer builds aborts on an entry outside the pattern).
+inline void fill_grid(SparseMatrix& A, int m, double shift, double cx, double cy,
+                      Storage storage = Storage::full) {
   A.set_zero();
+  auto add = [&](int r, int c, double v) {
+    if (stored(storage, r, c)) A.add_entry(r, c, v);
+  };
   for (int j = 0; j < m; ++j)
     for (int i = 0; i < m; ++i) {
       const int p = i + m * j;
-      A.add_entry(p, p, 4.0 + shift);
-      if (i + 1 < m) A.add_entry(p, p + 1, -1.0 + cx);
-      if (i > 0) A.add_entry(p, p - 1, -1.0 - cx);
-      if (j + 1 < m) A.add_entry(p, p + m, -1.0 + cy);
-      if (j > 0) A.add_entry(p, p - m, -1.0 - cy);
+      add(p, p, 4.0 + shift);
+      if (i + 1 < m) add(p, p + 1, -1.0 + cx);
+      if (i > 0) add(p, p - 1, -1.0 - cx);
+      if (j + 1 < m) add(p, p + m, -1.0 + cy);
+      if (j > 0) add(p, p - m, -1.0 - cy);
     }
 }
 
 inline void laplacian(SparseMatrix& A, int m, double shift = 0.0, Storage storage = Storage::full) {
   grid_pattern(A, m, storage);
-  fill_grid(A, m, shift, 0.0, 0.0);
+  fill_grid(A, m, shift, 0.0, 0.0, storage);
   A.set_symmetric(true);
 }
 
