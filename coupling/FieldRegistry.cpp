@@ -8,6 +8,7 @@
 #include "coupling/Scene.hpp"
 #include "fluid/FluidFieldFactory.hpp"
 #include "fluid/FluidTimeScale.hpp"
+#include "fluid/xfem/SurfaceClosure.hpp"
 #include "fluid/xfem/XfemConfig.hpp"
 #include "fluid/xfem/XfemFluidField.hpp"
 #include "structure/StructureFieldFactory.hpp"
@@ -173,6 +174,8 @@ const std::vector<FieldKind>& field_kinds() {
                    // The XFEM fluid embeds the structure's surface in its fixed mesh.
                    auto& c = *std::static_pointer_cast<FluidChoice>(p);
                    if (!c.xfem) return false;
+                   // Closable (2D) or closed (3D)? Throws std::invalid_argument why not.
+                   fluid::xfem::SurfaceClosure check(s, c.xfem->fluid.dim);
                    c.xfem->coupled_surface = s;
                    return true;
                  }});

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "core/config/SolverConfig.hpp"
 #include "core/log/Log.hpp"
@@ -144,7 +145,14 @@ Scene build_scene(const core::Config& config, bool build_fields) {
                                  (!s ? "structure" : "fluid") + " field");
     const auto ss = s->first->surface(s->second);
     // A fluid that embeds the structure's surface (XFEM) has it as its own: matching nodes.
-    const bool embedded = ss && f->first->embed_surface && f->first->embed_surface(f->second, *ss);
+    bool embedded = false;
+    try {
+      embedded = ss && f->first->embed_surface && f->first->embed_surface(f->second, *ss);
+    } catch (const std::invalid_argument& e) {
+      fields.child("structure")
+          .error("interface",
+                 std::string("the XFEM fluid cannot embed this interface: ") + e.what());
+    }
     if (embedded && scene.coupling_params->mapping.kind != MappingKind::matching)
       c.error("mapping",
               "the XFEM fluid embeds the structure's own interface surface, so both sides have "

@@ -81,7 +81,8 @@ struct FieldKind {
   // A field that embeds its coupling partner's surface (the XFEM fluid: the structure's interface
   // cuts its fixed mesh) takes the partner's surface here, before it is built, and returns true;
   // its surface() is then that same surface (same nodes: the mapping is the identity). Empty or
-  // false: the field has its own interface.
+  // false: the field has its own interface. Throws std::invalid_argument for a surface it cannot
+  // embed (the scene builder reports it at fields.structure.interface).
   std::function<bool(const std::shared_ptr<void>&, const core::InterfaceSurface&)> embed_surface;
 };
 const std::vector<FieldKind>& field_kinds();

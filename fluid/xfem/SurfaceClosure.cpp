@@ -1,5 +1,7 @@
 #include "fluid/xfem/SurfaceClosure.hpp"
 
+#include <algorithm>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -9,12 +11,29 @@ namespace fsci::fluid::xfem {
 SurfaceClosure::SurfaceClosure(const core::InterfaceSurface& open, int dim) : closed_(open) {
   open_nodes_ = open.num_nodes();
   open_faces_ = open.num_faces();
-  if (open.face_type != core::CellType::line2 && open.face_type != core::CellType::line3) {
-    // 3D: a surface with a free boundary would need a cap, which this class does not build.
-    if (dim == 3) return;
+  if (dim == 3) {
+    // A surface with a free boundary would need a cap, which this class does not build: every
+    // edge between two corners must belong to two faces.
+    const int nn = core::cell_num_nodes(open.face_type);
+    const int nv = core::cell_num_vertices(open.face_type);
+    std::map<std::pair<int, int>, int> edges;
+    for (int f = 0; f < open_faces_; ++f)
+      for (int a = 0; a < nv; ++a) {
+        const int i = open.faces[static_cast<size_t>(f) * nn + a];
+        const int j = open.faces[static_cast<size_t>(f) * nn + (a + 1) % nv];
+        ++edges[{std::min(i, j), std::max(i, j)}];
+      }
+    for (const auto& [e, count] : edges)
+      if (count != 2)
+        throw std::invalid_argument(
+            "embedded interface: in 3D the surface must be closed, but the edge between nodes " +
+            std::to_string(open.nodes[e.first]) + " and " + std::to_string(open.nodes[e.second]) +
+            " belongs to " + std::to_string(count) + " face(s)");
+    return;
+  }
+  if (open.face_type != core::CellType::line2 && open.face_type != core::CellType::line3)
     throw std::invalid_argument(std::string("embedded interface: 2D faces must be lines, not ") +
                                 std::string(core::cell_name(open.face_type)));
-  }
   // Faces run from node 0 to node 1 (line3: node 2 in the middle); a consistently oriented
   // chain has every inner node once as a start and once as an end.
   const int nn = core::cell_num_nodes(open.face_type);

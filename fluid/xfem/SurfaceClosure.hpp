@@ -18,7 +18,8 @@
 // Calling order: SurfaceClosure c(open); c.closed() is the surface to cut with; per coupling
 // iteration c.update(open_positions, open_velocities, closed_surface, closed_velocities); after
 // the force assembly on the closed surface c.fold_forces(forces) -> forces on the open nodes.
-// 3D surfaces and 2D surfaces with more than one open chain are refused (std::invalid_argument).
+// Refused (std::invalid_argument, before anything is built: the scene builder makes one to check
+// the surface): an open 3D surface, a 2D polyline with more than one open chain or a branch.
 #include <Eigen/Dense>
 
 #include "core/field/InterfaceSurface.hpp"

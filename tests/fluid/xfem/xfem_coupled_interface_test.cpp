@@ -9,7 +9,9 @@
 //  - an open polyline (a flag whose two ends lie inside a rigid circle) is closed by the chord
 //    between its ends (SurfaceClosure) and then gives the same fluid volume and force as the
 //    closed polygon given as a config body next to the circle; the surface the field reports is
-//    the open one, node for node as handed over.
+//    the open one, node for node as handed over;
+//  - SurfaceClosure on its own: the closing face and its mid node, forces folded back to the
+//    ends, refusal of two open chains and of an open 3D surface.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -175,6 +177,56 @@ TEST(XfemCoupledInterface, OpenSurfaceClosedInsideAnotherBodyMultiplier) {
 }
 TEST(XfemCoupledInterface, OpenSurfaceClosedInsideAnotherBodyNitsche) {
   open_flag("nitsche");
+}
+
+// The closure itself: a line3 chain gets one line3 face from its last end to its first with a
+// new mid node between them; values there are the ends' mean and forces found there go back to
+// the ends (the total is kept). Refused: two open chains; an open 3D surface.
+TEST(SurfaceClosure, ClosesOneChainAndRefusesWhatItCannotClose) {
+  core::InterfaceSurface s;
+  s.face_type = core::CellType::line3;
+  s.nodes = {7, 8, 9, 10, 11};
+  s.reference.resize(3, 5);
+  s.reference << 0, 1, 2, 0.5, 1.5, 0, 0, 1, 0, 0.5, 0, 0, 0, 0, 0;
+  s.faces = {0, 1, 3, 1, 2, 4};  // 0 -> 1 -> 2, mid nodes 3 and 4
+  s.current = s.reference;
+  SurfaceClosure c(s, 2);
+  ASSERT_TRUE(c.added());
+  EXPECT_EQ(c.closed().num_faces(), 3);
+  EXPECT_EQ(c.closed().num_nodes(), 6);
+  EXPECT_EQ(std::vector<int>(c.closed().faces.end() - 3, c.closed().faces.end()),
+            (std::vector<int>{2, 0, 5}));
+  Eigen::Matrix3Xd x = s.reference, v = Eigen::Matrix3Xd::Zero(3, 5), vc;
+  x.row(1).array() += 0.25;
+  v.col(2) << 2, 0, 0;
+  c.update(x, v, vc);
+  EXPECT_NEAR((c.closed().current.col(5) - Eigen::Vector3d(1, 0.75, 0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((vc.col(5) - Eigen::Vector3d(1, 0, 0)).norm(), 0.0, 1e-15);
+  Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, 6);
+  f.col(5) << 1, 2, 0;
+  f.col(1) << 0, 1, 0;
+  const Eigen::Matrix3Xd fo = c.fold_forces(f);
+  ASSERT_EQ(fo.cols(), 5);
+  EXPECT_NEAR((fo.rowwise().sum() - f.rowwise().sum()).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(fo(0, 0), 0.5, 1e-15);
+  EXPECT_NEAR(fo(0, 2), 0.5, 1e-15);
+
+  // Two open chains.
+  core::InterfaceSurface two = polyline({{0, 0}, {1, 0}, {2, 0}, {3, 0}}, false);
+  two.faces = {0, 1, 2, 3};
+  EXPECT_THROW(SurfaceClosure(two, 2), std::invalid_argument);
+  // 3D: one triangle is open; a tetrahedron's surface is closed.
+  core::InterfaceSurface tri;
+  tri.face_type = core::CellType::tri3;
+  tri.nodes = {0, 1, 2, 3};
+  tri.reference = Eigen::Matrix3Xd::Zero(3, 4);
+  tri.reference << 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1;
+  tri.faces = {0, 2, 1};
+  tri.current = tri.reference;
+  EXPECT_THROW(SurfaceClosure(tri, 3), std::invalid_argument);
+  tri.faces = {0, 2, 1, 0, 1, 3, 1, 2, 3, 0, 3, 2};
+  SurfaceClosure closed3(tri, 3);
+  EXPECT_FALSE(closed3.added());
 }
 
 }  // namespace
