@@ -70,7 +70,12 @@ TEST(TurekHronFsi1Xfem, MultiplierDirichletNeumannWithinFivePercent) {
 }
 
 // Nitsche's tip deflection is 18 % too large on this mesh (20 % on the coarser one) while its
-// forces are within 2 %: the flag's load distribution, not its total, is off. Cause open.
+// forces are within 2 %. What bends the flag is small against what acts on it: on the coarser
+// mesh its net lift (0.40 N/m) is 3 % of the pressure force on each of its sides (-12.3 and
+// +12.7 N/m, both methods), so a pressure difference of 0.25 % between top and bottom changes
+// it by 8 %; Nitsche's moment about the root is 16 % above the multiplier's (0.0470 against
+// 0.0404 N m/m). Why Nitsche's pressures on the two sides differ so, and why the miss barely
+// shrinks from h = 5e-3 to 3.5e-3, is open.
 TEST(TurekHronFsi1Xfem, DISABLED_NitscheDirichletNeumannAitkenWithinFivePercent) {
   const Result r = run("nitsche", "--set fields.fluid.embedded.method=nitsche");
   expect_within(r, 0.05, "nitsche");
