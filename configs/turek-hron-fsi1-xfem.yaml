@@ -35,8 +35,8 @@
 # columns drag, lift (embedded.coupled.force with with_bodies: [cylinder]).
 #
 # Expected (Turek & Hron 2006, finest level): ux_A = 2.27e-5 m, uy_A = 8.209e-4 m, drag =
-# 14.295 N/m, lift = 0.7638 N/m. Measured with this file (multiplier): ux_A +0.2 %, uy_A -4.1 %,
-# drag +0.06 %, lift -0.5 %; 10 IQN-ILS coupling iterations, 9 s CPU (the ALE scene: 8
+# 14.295 N/m, lift = 0.7638 N/m. Measured with this file (multiplier): ux_A -0.02 %, uy_A -2.6 %,
+# drag +0.09 %, lift +0.4 %; 9 IQN-ILS coupling iterations, 8 s CPU (the ALE scene: 8
 # iterations, 0.8 s on the same machine). With
 # --set fields.fluid.embedded.method=nitsche: forces within 2 %, but uy_A +18 % (open).
 # Both: tests/coupling/verification/turek_hron_fsi1_xfem_long.cpp.
@@ -72,8 +72,7 @@ fields:
     # The Laplacian viscous form (do-nothing outflow): the multiplier approximates the pseudo-
     # stress -p I + mu grad u, whose traction on a no-slip wall at rest equals the Cauchy
     # traction (there grad u^T n = grad(u.n) = 0: u = 0 along the wall and div u = 0), and the
-    # steady flag is at rest. It also measured closer: uy_A -4.1 % here against -7.7 % with
-    # viscous_form: symmetric on the coarser mesh (h = 5e-3), lift -0.5 % against -2.6 %.
+    # steady flag is at rest.
     element: {technology: stabilized, viscous_form: laplacian}
     time_integration: {scheme: stationary}
     nonlinear: {stokes_initial_guess: true}
@@ -97,7 +96,7 @@ fields:
 coupling:
   algorithm: dirichlet-neumann      # monolithic is refused for the XFEM fluid (not built)
   scheme: serial
-  # IQN-ILS: 10 coupling iterations; Aitken (--set coupling.acceleration=aitken) needs 42 here
+  # IQN-ILS: 9 coupling iterations; Aitken (--set coupling.acceleration=aitken) needs 45 here
   # (against 8 with the ALE fluid): the fluid's forces change a little unevenly with the
   # interface position because the cut does, which slows the secant estimate of one omega.
   acceleration: iqn-ils             # none | constant | aitken | iqn-ils | iqn-imvj

@@ -6,14 +6,14 @@
 // misses (see DISABLED_ test below).
 //
 // Measured (the scene's mesh, 17.8k nodes with fluid):
-//   multiplier: ux_A 2.2741e-5 (+0.2 %), uy_A 7.8688e-4 (-4.1 %), drag 14.3039 (+0.06 %),
-//               lift 0.76032 (-0.5 %); 42 Aitken or 10 IQN-ILS coupling iterations, the same
-//               state to 1e-6; CPU 28 s (Aitken), 9 s (IQN-ILS) against 0.8 s for the ALE
+//   multiplier: ux_A 2.2695e-5 (-0.02 %), uy_A 7.9953e-4 (-2.6 %), drag 14.3083 (+0.09 %),
+//               lift 0.76665 (+0.4 %); 45 Aitken or 9 IQN-ILS coupling iterations, the same
+//               state to 1e-6; CPU 29 s (Aitken), 8 s (IQN-ILS) against 0.8 s for the ALE
 //               scene configs/turek-hron-fsi1.yaml (8 Aitken iterations) on the same machine.
 //   Nitsche:    ux_A 2.2446e-5 (-1.1 %), uy_A 9.6702e-4 (+17.8 %), drag 14.3341 (+0.3 %),
 //               lift 0.77568 (+1.6 %); 12 coupling iterations.
-// On the coarser background (h = 5e-3 instead of 3.5e-3 at the body): multiplier uy_A -4.9 %,
-// lift -4.4 %; Nitsche uy_A +20 %.
+// On the coarser background (h = 5e-3 instead of 3.5e-3 at the body): multiplier ux_A -0.9 %,
+// uy_A -2.3 %, drag +0.02 %, lift +0.6 % (6 IQN-ILS iterations); Nitsche uy_A +20 %.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,7 +64,7 @@ TEST(TurekHronFsi1Xfem, MultiplierDirichletNeumannWithinFivePercent) {
   // The same state within the coupling tolerance (1e-6 relative on the interface).
   EXPECT_NEAR(iqn.uy, aitken.uy, 1e-4 * kUyA);
   EXPECT_NEAR(iqn.drag, aitken.drag, 1e-5 * kDrag);
-  // Measured 42 (Aitken) and 10 (IQN-ILS).
+  // Measured 45 (Aitken) and 9 (IQN-ILS).
   EXPECT_LE(aitken.iterations, 60);
   EXPECT_LE(iqn.iterations, 14);
 }
@@ -73,8 +73,8 @@ TEST(TurekHronFsi1Xfem, MultiplierDirichletNeumannWithinFivePercent) {
 // forces are within 2 %. What bends the flag is small against what acts on it: on the coarser
 // mesh its net lift (0.40 N/m) is 3 % of the pressure force on each of its sides (-12.3 and
 // +12.7 N/m, both methods), so a pressure difference of 0.25 % between top and bottom changes
-// it by 8 %; Nitsche's moment about the root is 16 % above the multiplier's (0.0470 against
-// 0.0404 N m/m). Why Nitsche's pressures on the two sides differ so, and why the miss barely
+// it by 8 %; Nitsche's moment about the root was 16 % above the multiplier's (0.0470 against
+// 0.0404 N m/m, measured before the multiplier got its continuity interface term). Why Nitsche's pressures on the two sides differ so, and why the miss barely
 // shrinks from h = 5e-3 to 3.5e-3, is open.
 TEST(TurekHronFsi1Xfem, DISABLED_NitscheDirichletNeumannAitkenWithinFivePercent) {
   const Result r = run("nitsche", "--set fields.fluid.embedded.method=nitsche");
