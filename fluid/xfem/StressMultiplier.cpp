@@ -68,6 +68,34 @@ TensorBasis tensor_basis(int dim, bool symmetric) {
   return b;
 }
 
+// The state-independent load of the interface points of one cut cell from the Dirichlet values
+// g (3 per point): cvec = (n^f.gamma, g)_G (sigma rows) and qg = (q, g.n^f)_G (by local DOF).
+void interface_load(int D, const CutCellRule& rule, const std::vector<double>& gq,
+                    const std::vector<std::array<int, 3>>& ex, const TensorBasis& tb,
+                    const double* xc, double h, const int* L, int nv, int np, double* phi,
+                    Eigen::VectorXd& cvec, Eigen::VectorXd& qg) {
+  const int nphi = static_cast<int>(ex.size());
+  const auto& br = rule.boundary;
+  for (int q = 0; q < br.size(); ++q) {
+    basis(ex, xc, h, &br.x[3 * q], phi);
+    double nf[3];
+    for (int i = 0; i < 3; ++i) nf[i] = -br.normal[3 * q + i];
+    const double w = br.weights[q];
+    double gn = 0;
+    for (int i = 0; i < D; ++i) gn += gq[3 * q + i] * nf[i];
+    const double* Pq = rule.pb.values(q);
+    for (int l = 0; l < np; ++l)
+      if (L[nv + l] >= 0) qg[L[nv + l]] += w * Pq[l] * gn;
+    for (int c = 0; c < static_cast<int>(tb.T.size()); ++c) {
+      double ng = 0;  // (T_c n^f) . g
+      for (int i = 0; i < D; ++i)
+        for (int j = 0; j < D; ++j) ng += tb.T[c][i][j] * nf[j] * gq[3 * q + i];
+      if (ng != 0)
+        for (int k = 0; k < nphi; ++k) cvec[c * nphi + k] += w * phi[k] * ng;
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<StressPatch> build_stress_patches(const CutCellRules& rules) {
@@ -139,6 +167,10 @@ void StressMultiplier::extend_pattern(const std::vector<StressPatch>& patches,
   }
 }
 
+void StressMultiplier::invalidate() {
+  cache_.clear();
+}
+
 void StressMultiplier::evaluate(const KernelParams& kp, const std::vector<StressPatch>& patches,
                                 const CutCellRules& rules, const PointValues& g,
                                 const std::vector<core::Tabulation>& whole_u,
@@ -147,13 +179,46 @@ void StressMultiplier::evaluate(const KernelParams& kp, const std::vector<Stress
                                 core::SparseMatrix* K, Eigen::VectorXd* r) {
   const int D = mesh_.dim;
   const TensorBasis tb = tensor_basis(D, kp.form == ViscousForm::symmetric);
+  const auto rules_span = rules.rules();
+  const bool want_sigma = !K && !r;
+  const CacheKey key{kp.viscosity, kp.form == ViscousForm::symmetric, fictitious_weight};
+  if (!want_sigma && cache_.size() == patches.size() && cache_key_ == key) {
+    // Cached: r_l = K_l x - W cvec + qg with only the loads recomputed (they depend on g).
+    std::vector<double> phi;
+    Eigen::VectorXd cvec, qg, xloc, rl;
+    for (size_t pi = 0; pi < patches.size(); ++pi) {
+      const PatchTerms& pt = cache_[pi];
+      const int nloc = static_cast<int>(pt.dofs.size());
+      if (K) K->add(std::span<const int>(pt.eqs), pt.K.data());
+      if (!r) continue;
+      const Sigma& sg = sigma_[pi];
+      const auto ex = exponents(D, sg.order, sg.simplex);
+      phi.resize(ex.size());
+      cvec.setZero(pt.W.cols());
+      qg.setZero(nloc);
+      xloc.resize(nloc);
+      for (int i = 0; i < nloc; ++i) xloc[i] = x[pt.dofs[i]];
+      for (const auto& [ri, L] : pt.interface_cells)
+        interface_load(D, rules_span[ri], g[ri], ex, tb, sg.xc, sg.h, L.data(), pt.nv, pt.np,
+                       phi.data(), cvec, qg);
+      rl.noalias() = pt.K * xloc;
+      rl.noalias() -= pt.W * cvec;
+      rl += qg;
+      for (int i = 0; i < nloc; ++i)
+        if (pt.eqs[i] >= 0) (*r)[pt.eqs[i]] += rl[i];
+    }
+    return;
+  }
   const int nsym = static_cast<int>(tb.T.size());
   const double mu = kp.viscosity;
   const double kappa = tb.kappa_factor * mu;  // sigma + p I = kappa G(u)
   symmetric_ = kp.form == ViscousForm::symmetric;
-  const auto rules_span = rules.rules();
   rule_patch_.assign(rules_span.size(), -1);
   sigma_.assign(patches.size(), {});
+  if (!want_sigma) {
+    cache_.assign(patches.size(), {});
+    cache_key_ = key;
+  }
 
   std::vector<int> all, eqs;
   std::vector<std::vector<int>> local, elem;
@@ -202,6 +267,7 @@ void StressMultiplier::evaluate(const KernelParams& kp, const std::vector<Stress
     Eigen::VectorXd qg = Eigen::VectorXd::Zero(nloc);
     for (int i = 0; i < nloc; ++i) xloc[i] = x[all[i]];
     auto row = [&](int k, int c) { return c * nphi + k; };
+    PatchTerms* pt = want_sigma ? nullptr : &cache_[pi];
 
     for (size_t m = 0; m < p.cells.size(); ++m) {
       const int cell = p.cells[m];
@@ -273,7 +339,13 @@ void StressMultiplier::evaluate(const KernelParams& kp, const std::vector<Stress
       // Interface terms.
       if (!rule) continue;
       const auto& br = rule->boundary;
-      const std::vector<double>& gq = g[rule - rules_span.data()];
+      const int ri = static_cast<int>(rule - rules_span.data());
+      interface_load(D, *rule, g[ri], ex, tb, sg.xc, sg.h, L.data(), nv, np, phi.data(), cvec, qg);
+      if (pt) {
+        pt->interface_cells.emplace_back(ri, L);
+        pt->nv = nv;
+        pt->np = np;
+      }
       for (int q = 0; q < br.size(); ++q) {
         basis(ex, sg.xc, sg.h, &br.x[3 * q], phi.data());
         const double* Nq = rule->ub.values(q);
@@ -281,12 +353,9 @@ void StressMultiplier::evaluate(const KernelParams& kp, const std::vector<Stress
         for (int i = 0; i < 3; ++i) nf[i] = -br.normal[3 * q + i];
         const double w = br.weights[q];
         const double* Pq = rule->pb.values(q);
-        double gn = 0;
-        for (int i = 0; i < D; ++i) gn += gq[3 * q + i] * nf[i];
         for (int l = 0; l < np; ++l) {
           const int pl = L[nv + l];
           if (pl < 0) continue;
-          qg[pl] += w * Pq[l] * gn;
           for (int a = 0; a < nu; ++a)
             for (int i = 0; i < D; ++i) Q(pl, L[a * D + i]) += w * Pq[l] * Nq[a] * nf[i];
         }
@@ -296,9 +365,6 @@ void StressMultiplier::evaluate(const KernelParams& kp, const std::vector<Stress
             double nS[3] = {0, 0, 0};
             for (int i = 0; i < D; ++i)
               for (int j = 0; j < D; ++j) nS[i] += tb.T[c][i][j] * nf[j];
-            double ng = 0;
-            for (int i = 0; i < D; ++i) ng += nS[i] * gq[3 * q + i];
-            cvec[row(k, c)] += w * phi[k] * ng;
             for (int a = 0; a < nu; ++a)
               for (int i = 0; i < D; ++i)
                 if (nS[i] != 0) B(row(k, c), L[a * D + i]) += w * phi[k] * Nq[a] * nS[i];
@@ -307,19 +373,21 @@ void StressMultiplier::evaluate(const KernelParams& kp, const std::vector<Stress
     }
     C -= B;
     const Eigen::LDLT<Eigen::MatrixXd> Mf(M);
-    const Eigen::MatrixXd MinvC = Mf.solve(C);
-    sg.coef = Mf.solve(C * xloc + cvec);
+    if (want_sigma) {
+      sg.coef = Mf.solve(C * xloc + cvec);
+      continue;
+    }
     eqs.resize(nloc);
     for (int i = 0; i < nloc; ++i) eqs[i] = dofs_.equation(all[i]);
+    pt->eqs = eqs;
+    pt->dofs = all;
+    pt->W = Mf.solve(B).transpose();  // B^T M^-1 (M symmetric)
+    pt->K = -pt->W * C - Q;
+    if (K) K->add(std::span<const int>(pt->eqs), pt->K.data());
     if (r) {
-      const Eigen::VectorXd rl = -B.transpose() * sg.coef - (Q * xloc - qg);
+      const Eigen::VectorXd rl = pt->K * xloc - pt->W * cvec + qg;
       for (int i = 0; i < nloc; ++i)
         if (eqs[i] >= 0) (*r)[eqs[i]] += rl[i];
-    }
-    if (K) {
-      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Kl =
-          -B.transpose() * MinvC - Q;
-      K->add(std::span<const int>(eqs), Kl.data());
     }
   }
 }

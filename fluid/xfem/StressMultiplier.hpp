@@ -54,6 +54,7 @@
 // coercive: condensed, the term is >= mu |G(u)|^2 + kappa |R(u - g)|^2 with G the form's
 // gradient (Kovasznay rates with the mismatched pair drop to L2 1.6).
 #include <Eigen/Dense>
+#include <utility>
 #include <vector>
 
 #include "core/fem/DofMap.hpp"
@@ -83,20 +84,28 @@ class StressMultiplier {
   // The Dirichlet values at the interface points of each rule (3 per point, in rule order).
   using PointValues = std::vector<std::vector<double>>;  // per rule index in `rules`
 
-  // Adds the condensed terms of every patch at the state x (all DOFs) to r (by equation) and,
-  // if K, to K (by equation); keeps sigma of every patch for forces().
+  // With K or r: adds the condensed terms of every patch at the state x (all DOFs) to r (by
+  // equation) and, if K, to K (by equation). The terms are linear in x and g: the first call
+  // after invalidate() builds and keeps the state-independent cell matrices (the condensed
+  // Jacobian K_l = -B^T M^-1 C - Q and W = B^T M^-1 per patch, ~(n_u + n_sigma) n_u doubles:
+  // 3 KB per 2D, 20-26 KB per 3D hex8 cell), later calls only the Dirichlet loads
+  // (r_l = K_l x - W c(g) + q(g)). Without K and r: computes sigma of every patch for
+  // traction() (not cached; once per step).
   void evaluate(const KernelParams& kp, const std::vector<StressPatch>& patches,
                 const CutCellRules& rules, const PointValues& g,
                 const std::vector<core::Tabulation>& whole_u,
                 const std::vector<core::Tabulation>& whole_p, double fictitious_weight,
                 const Eigen::VectorXd& x, core::SparseMatrix* K, Eigen::VectorXd* r);
 
+  // The cut changed (patches, rules or cell geometry): drop the cached matrices.
+  void invalidate();
+
   // Pattern entries of the patch couplings.
   void extend_pattern(const std::vector<StressPatch>& patches, const CutCellRules& rules,
                       core::SparsityBuilder& builder) const;
 
   // Traction n^s . sigma (3 per point) at the interface points of rule `rule_index` from the
-  // last evaluate().
+  // last evaluate() without K and r.
   void traction(const CutCellRules& rules, int rule_index, std::vector<double>& t) const;
 
  private:
@@ -115,7 +124,23 @@ class StressMultiplier {
   };
   bool symmetric_ = true;        // tensor basis of the last evaluate()
   std::vector<int> rule_patch_;  // per rule: patch index (-1: none)
-  std::vector<Sigma> sigma_;     // per patch
+  std::vector<Sigma> sigma_;     // per patch: basis (and coefficients after a sigma evaluate)
+  // The state-independent terms of a patch (evaluate with K or r).
+  struct PatchTerms {
+    std::vector<int> dofs, eqs;  // patch DOFs and their equations (-1: none)
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> K;  // -B^T M^-1 C - Q
+    Eigen::MatrixXd W;                                                         // B^T M^-1
+    std::vector<std::pair<int, std::vector<int>>> interface_cells;  // rule index, local DOFs
+    int nv = 0, np = 0;  // velocity and pressure DOFs of a member cell
+  };
+  struct CacheKey {
+    double viscosity = 0;
+    bool symmetric = false;
+    double fictitious_weight = 0;
+    bool operator==(const CacheKey&) const = default;
+  };
+  std::vector<PatchTerms> cache_;  // per patch; empty: to be built
+  CacheKey cache_key_;
 };
 
 }  // namespace fsci::fluid::xfem

@@ -60,6 +60,7 @@ XfemAssembler::XfemAssembler(const core::Mesh& mesh, const core::DofMap& dofs,
 
 void XfemAssembler::set_cut(const CutData& d) {
   cut_ = d;
+  multiplier_.invalidate();
   fluid_cells_.assign(mesh_.blocks.size(), {});
   boundary_cells_.assign(mesh_.blocks.size(), {});
   if (!cut_.cut) return;
