@@ -2,9 +2,12 @@
 // error is raised here, before anything is built.
 #include "fluid/xfem/XfemConfig.hpp"
 
+#include <cmath>
 #include <map>
 #include <set>
 #include <string>
+
+#include "core/fem/InputPoints.hpp"
 
 namespace fsci::fluid::xfem {
 
@@ -19,6 +22,54 @@ bool is_xfem(const core::ConfigNode& n) {
 }
 
 namespace {
+
+// Points on (or, for velocity(t), at the centre of) a body where its velocity expressions are
+// evaluated at the start time: the polygon's vertices, or the centre and points around the
+// circle / sphere (x, y, z triples).
+std::vector<double> body_points(const EmbeddedBodyConfig& b, int dim, bool surface) {
+  std::vector<double> xyz;
+  auto add = [&](double x, double y, double z) {
+    xyz.push_back(x);
+    xyz.push_back(y);
+    xyz.push_back(z);
+  };
+  if (b.shape == BodyShape::polygon) {
+    for (const auto& p : b.points) add(p[0], p[1], 0.0);
+    return xyz;
+  }
+  const auto& c = b.center;
+  if (!surface) {
+    add(c[0], c[1], c[2]);
+    return xyz;
+  }
+  constexpr double kPi = 3.14159265358979323846;
+  const int n = 64;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * kPi * k / n;
+    add(c[0] + b.radius * std::cos(a), c[1] + b.radius * std::sin(a), c[2]);
+    if (dim == 3) {
+      add(c[0] + b.radius * std::cos(a), c[1], c[2] + b.radius * std::sin(a));
+      add(c[0], c[1] + b.radius * std::cos(a), c[2] + b.radius * std::sin(a));
+    }
+  }
+  return xyz;
+}
+
+// Every velocity expression of body `b` is finite where it applies at the start time.
+void require_finite_velocity(const core::ConfigNode& node, const EmbeddedBodyConfig& b, int dim,
+                             double t_start) {
+  for (const bool surface : {false, true}) {
+    const auto& exprs = surface ? b.surface_velocity : b.velocity;
+    const char* key = surface ? "surface_velocity" : "velocity";
+    if (!node.has(key)) continue;
+    const auto xyz = body_points(b, dim, surface);
+    for (size_t i = 0; i < exprs.size(); ++i)
+      if (auto msg = core::non_finite_at(exprs[i], xyz, t_start, dim))
+        node.sequence(key)[i].error(
+            *msg + std::string(surface ? " (on the surface" : " (at the centre") + " of body '" +
+            b.name + "'); give an expression that is finite there at the start time");
+  }
+}
 
 void parse_embedded(const core::ConfigNode& e, int dim, bool coupled,
                     const std::map<std::string, double>& consts, XfemConfig& c) {
@@ -104,6 +155,7 @@ void parse_embedded(const core::ConfigNode& e, int dim, bool coupled,
       if (!prefixes.insert(bc.prefix).second)
         f->error("prefix", "two force monitors with the same prefix '" + bc.prefix + "'");
     }
+    require_finite_velocity(b, bc, dim, c.fluid.t_start);
     c.bodies.push_back(std::move(bc));
   }
 

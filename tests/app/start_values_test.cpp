@@ -108,3 +108,29 @@ TEST(StartValues, TimeStepFarBelowTheFluidsConvectiveTime) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr("fluid's time scale"));
 }
+
+// The XFEM fluid's embedded bodies: a velocity(t) that is infinite at the start time, and a
+// surface_velocity(x, y, z, t) that is NaN on part of the circle (r = 0.05 around (0.2, 0.2)).
+TEST(StartValues, EmbeddedBodyVelocities) {
+  const fs::path d = scratch_dir("start_xfem");
+  const std::string scene = std::string(FSCI_SOURCE_DIR) + "/configs/dfg-2d-1-xfem.yaml";
+  auto r = run_app(
+      "check '" + scene + "' --set 'fields.fluid.embedded.bodies[0].velocity=[\"1/t\", 0]'", d);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("fields.fluid.embedded.bodies[0].velocity[0]"));
+  EXPECT_THAT(r.err, HasSubstr("'1/t' evaluates to inf"));
+  EXPECT_THAT(r.err, HasSubstr("at the centre of body 'cylinder'"));
+  r = run_app("check '" + scene +
+                  "' --set 'fields.fluid.embedded.bodies[0].surface_velocity=[0, \"sqrt(y - "
+                  "0.2)\"]'",
+              d);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("fields.fluid.embedded.bodies[0].surface_velocity[1]"));
+  EXPECT_THAT(r.err, HasSubstr("evaluates to NaN"));
+  EXPECT_THAT(r.err, HasSubstr("on the surface of body 'cylinder'"));
+  // Finite everywhere at t = 0: accepted.
+  r = run_app("check '" + scene +
+                  "' --set 'fields.fluid.embedded.bodies[0].surface_velocity=[0, \"t*(y - 0.2)\"]'",
+              d);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
