@@ -6,7 +6,7 @@
 namespace fsci::core {
 
 BlockKrylovSolver::BlockKrylovSolver(BlockLayout layout, const BlockKrylovParams& params)
-    : layout_(std::move(layout)), params_(params) {
+    : layout_(std::move(layout)), params_(params), gmres_(params.restart) {
   const LinearSolverKind k = params_.block_solver;
   if (k != LinearSolverKind::umfpack && k != LinearSolverKind::klu &&
       k != LinearSolverKind::cholmod && k != LinearSolverKind::sparse_lu)
@@ -63,68 +63,19 @@ void BlockKrylovSolver::precondition(const Eigen::VectorXd& r, Eigen::VectorXd& 
   }
 }
 
-// Restarted flexible GMRES (right preconditioning with the preconditioned vectors kept, since
-// a block Gauss-Seidel sweep with inexact inner solves need not be a fixed linear map).
+// Flexible GMRES (core/la/PreconditionedGmres.hpp) preconditioned by the block sweep.
 void BlockKrylovSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   if (!A_) throw LinearSolverError("block-gmres: solve() before factorize()");
-  const SparseMatrixType& A = A_->eigen();
-  const int n = layout_.total(), m = params_.restart;
-  x.setZero(n);
-  const double bnorm = b.norm();
-  stats_.last_iterations = 0;
-  stats_.last_residual = 0;
-  if (bnorm == 0.0) return;
-  Eigen::MatrixXd V(n, m + 1), Z(n, m), H = Eigen::MatrixXd::Zero(m + 1, m);
-  Eigen::VectorXd cs(m), sn(m), g(m + 1), r = b, z;
-  int it = 0;
-  double rel = 1.0;
-  while (it < params_.max_iterations) {
-    double beta = r.norm();
-    V.col(0) = r / beta;
-    g.setZero();
-    g[0] = beta;
-    int k = 0;
-    for (; k < m && it < params_.max_iterations; ++k, ++it) {
-      precondition(V.col(k), z);
-      Z.col(k) = z;
-      Eigen::VectorXd w = A * z;
-      for (int j = 0; j <= k; ++j) {  // modified Gram-Schmidt
-        H(j, k) = V.col(j).dot(w);
-        w -= H(j, k) * V.col(j);
-      }
-      H(k + 1, k) = w.norm();
-      if (H(k + 1, k) > 0) V.col(k + 1) = w / H(k + 1, k);
-      for (int j = 0; j < k; ++j) {  // earlier rotations
-        const double t = cs[j] * H(j, k) + sn[j] * H(j + 1, k);
-        H(j + 1, k) = -sn[j] * H(j, k) + cs[j] * H(j + 1, k);
-        H(j, k) = t;
-      }
-      const double d = std::hypot(H(k, k), H(k + 1, k));
-      cs[k] = d > 0 ? H(k, k) / d : 1.0;
-      sn[k] = d > 0 ? H(k + 1, k) / d : 0.0;
-      H(k, k) = d;
-      H(k + 1, k) = 0;
-      g[k + 1] = -sn[k] * g[k];
-      g[k] = cs[k] * g[k];
-      if (std::abs(g[k + 1]) <= params_.tolerance * bnorm || H(k, k) == 0) {
-        ++k;
-        ++it;
-        break;
-      }
-    }
-    // x += Z y with H(0:k, 0:k) y = g(0:k).
-    const Eigen::VectorXd y = H.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
-    x += Z.leftCols(k) * y;
-    r = b - A * x;
-    rel = r.norm() / bnorm;
-    if (rel <= params_.tolerance) break;
-  }
-  stats_.last_iterations = it;
-  stats_.last_residual = rel;
-  total_iterations_ += it;
-  if (!(rel <= params_.tolerance))
-    throw LinearSolverError("block-gmres: no convergence in " + std::to_string(it) +
-                            " iterations (relative residual " + std::to_string(rel) + ")");
+  const GmresResult res = gmres_.solve(
+      *A_, [this](const Eigen::VectorXd& r, Eigen::VectorXd& z) { precondition(r, z); }, b, x,
+      params_.tolerance, params_.max_iterations);
+  stats_.last_iterations = res.iterations;
+  stats_.last_residual = res.relative_residual;
+  total_iterations_ += res.iterations;
+  if (!res.converged)
+    throw LinearSolverError("block-gmres: no convergence in " + std::to_string(res.iterations) +
+                            " iterations (relative residual " +
+                            std::to_string(res.relative_residual) + ")");
 }
 
 }  // namespace fsci::core

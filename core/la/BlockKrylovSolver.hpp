@@ -1,7 +1,7 @@
 #pragma once
 // Block-preconditioned Krylov solver for block systems (BlockSystem.hpp), the option for
-// monolithic systems too large for one factorization: flexible GMRES on the whole matrix,
-// preconditioned block by block. Each diagonal block A_ii is factorized by a direct solver of
+// monolithic systems too large for one factorization: flexible GMRES (PreconditionedGmres.hpp)
+// on the whole matrix, preconditioned block by block. Each diagonal block A_ii is factorized by a direct solver of
 // its own (symbolic analysis kept while the global pattern does not change); one application of
 // the preconditioner is
 //   block Jacobi:        z_i = A_ii^-1 r_i
@@ -19,6 +19,7 @@
 
 #include "core/la/BlockSystem.hpp"
 #include "core/la/LinearSolver.hpp"
+#include "core/la/PreconditionedGmres.hpp"
 
 namespace fsci::core {
 
@@ -51,6 +52,7 @@ class BlockKrylovSolver final : public LinearSolver {
   std::vector<SparseMatrix> diag_;  // A_ii with their own pattern (ids kept across iterations)
   std::vector<std::unique_ptr<LinearSolver>> solvers_;
   Eigen::VectorXd w_, rhs_, zi_;  // preconditioner work vectors
+  PreconditionedGmres gmres_;
   long total_iterations_ = 0;
 
   void precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z);

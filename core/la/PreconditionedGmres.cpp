@@ -4,13 +4,14 @@
 
 namespace fsci::core {
 
-GmresResult PreconditionedGmres::solve(const SparseMatrix& A, LinearSolver& M,
+GmresResult PreconditionedGmres::solve(const SparseMatrix& A, const Preconditioner& M,
                                        const Eigen::VectorXd& b, Eigen::VectorXd& x, double rtol,
                                        int max_iterations) {
   const Eigen::Index n = b.size();
   const int m = restart_;
   if (V_.rows() != n || V_.cols() != m + 1) {
     V_.resize(n, m + 1);
+    Z_.resize(n, m);
     H_.resize(m + 1, m);
     cs_.resize(m);
     sn_.resize(m);
@@ -34,7 +35,8 @@ GmresResult PreconditionedGmres::solve(const SparseMatrix& A, LinearSolver& M,
     int j = 0;
     for (; j < m && res.iterations < max_iterations; ++j) {
       v_ = V_.col(j);
-      M.solve(v_, z_);  // z = M^-1 v_j
+      M(v_, z_);  // z_j = M^-1 v_j
+      Z_.col(j) = z_;
       w_.noalias() = A.eigen() * z_;
       ++res.iterations;
       for (int i = 0; i <= j; ++i) {  // modified Gram-Schmidt
@@ -49,6 +51,7 @@ GmresResult PreconditionedGmres::solve(const SparseMatrix& A, LinearSolver& M,
         H_(i, j) = t;
       }
       const double d = std::hypot(H_(j, j), H_(j + 1, j));
+      if (d == 0.0) break;  // breakdown: M^-1 v_j adds nothing; use the columns so far
       cs_[j] = d > 0 ? H_(j, j) / d : 1.0;
       sn_[j] = d > 0 ? H_(j + 1, j) / d : 0.0;
       H_(j, j) = d;
@@ -60,12 +63,10 @@ GmresResult PreconditionedGmres::solve(const SparseMatrix& A, LinearSolver& M,
         break;
       }
     }
-    // x += M^-1 V y, H y = g (upper triangular j x j).
+    // x += Z y, H y = g (upper triangular j x j).
     Eigen::VectorXd y = g_.head(j);
     H_.topLeftCorner(j, j).triangularView<Eigen::Upper>().solveInPlace(y);
-    w_.noalias() = V_.leftCols(j) * y;
-    M.solve(w_, z_);
-    x += z_;
+    x.noalias() += Z_.leftCols(j) * y;
     r_ = b;
     r_.noalias() -= A.eigen() * x;  // the true residual, not the recurrence's estimate
     beta = r_.norm();
